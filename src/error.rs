@@ -1,0 +1,136 @@
+//! The crate's one error type.
+//!
+//! Every fallible operation in rotordyn returns [`Result<T>`](crate::Result), whose error is
+//! [`Error`]. Variants are structured: they carry the offending field, its value and the reason,
+//! so callers can match on them and users can read them.
+
+use thiserror::Error as ThisError;
+
+/// Errors of rotordyn. The enum is `#[non_exhaustive]`: later analyses add variants.
+#[derive(Debug, Clone, PartialEq, ThisError)]
+#[non_exhaustive]
+pub enum Error {
+    /// A scalar input is non-finite or outside its admissible range.
+    #[error("invalid {field} = {value}: {reason}")]
+    InvalidParameter {
+        /// Which input, e.g. `"shaft section 2: outer_diameter"`.
+        field: String,
+        /// The value given.
+        value: f64,
+        /// Why it is rejected, e.g. `"must be finite and > 0"`.
+        reason: &'static str,
+    },
+    /// A hollow section whose bore is not smaller than its outer diameter.
+    #[error("{field}: inner diameter {inner} m must be smaller than outer diameter {outer} m")]
+    InnerDiameterTooLarge {
+        /// Which section.
+        field: String,
+        /// Inner diameter \[m\].
+        inner: f64,
+        /// Outer diameter \[m\].
+        outer: f64,
+    },
+    /// A tabulated input (temperature or frequency table) is malformed.
+    #[error("invalid table {field}: {reason}")]
+    InvalidTable {
+        /// Which table.
+        field: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A node index beyond the model's nodes.
+    #[error("{what}: node {node} is out of range (the model has {n_nodes} nodes, 0..{n_nodes})")]
+    NodeOutOfRange {
+        /// What referred to the node.
+        what: String,
+        /// The index given.
+        node: usize,
+        /// Number of nodes of the model.
+        n_nodes: usize,
+    },
+    /// An axial position that does not coincide with a node.
+    #[error(
+        "{what}: z = {position} m is not a node (nearest node {nearest} at z = {nearest_position} m)"
+    )]
+    NotANode {
+        /// What was placed there.
+        what: String,
+        /// The position given \[m\].
+        position: f64,
+        /// Index of the nearest node.
+        nearest: usize,
+        /// Position of the nearest node \[m\].
+        nearest_position: f64,
+    },
+    /// The same degree of freedom is constrained twice.
+    #[error("degree of freedom {dof} of node {node} is constrained twice")]
+    DuplicateConstraint {
+        /// Node index.
+        node: usize,
+        /// Name of the DOF (`"x"`, `"y"`, `"z"`, `"theta_x"`, `"theta_y"`).
+        dof: &'static str,
+    },
+    /// A model without any shaft element.
+    #[error("the model has no shaft section")]
+    EmptyModel,
+    /// A linear system that cannot be solved, e.g. a rotor without enough supports.
+    #[error("{what} is singular (estimated condition number {condition:.3e}); {hint}")]
+    Singular {
+        /// Which system.
+        what: &'static str,
+        /// Estimated 1-norm condition number of the (diagonally scaled) matrix.
+        condition: f64,
+        /// What usually causes it.
+        hint: &'static str,
+    },
+    /// A numerical kernel failed.
+    #[error("numerical failure in {what}: {reason}")]
+    Numerical {
+        /// Which computation.
+        what: &'static str,
+        /// The underlying reason.
+        reason: String,
+    },
+}
+
+/// Result alias with [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive(field: impl Into<String>, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            field: field.into(),
+            value,
+            reason: "must be finite and > 0",
+        })
+    }
+}
+
+/// Checks that `value` is finite and non-negative.
+pub(crate) fn non_negative(field: impl Into<String>, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            field: field.into(),
+            value,
+            reason: "must be finite and >= 0",
+        })
+    }
+}
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::InvalidParameter {
+            field: field.into(),
+            value,
+            reason: "must be finite",
+        })
+    }
+}

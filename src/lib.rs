@@ -1,0 +1,22 @@
+#![doc = include_str!("../README.md")]
+#![warn(missing_docs)]
+
+pub mod analysis;
+pub mod element;
+pub mod error;
+mod interp;
+mod linalg;
+pub mod material;
+pub mod model;
+pub mod section;
+pub mod support;
+
+pub use analysis::{NodalLoad, StaticSolution, StaticSupportModel, Statics};
+pub use element::{BeamTheory, Disk, PointMass, ShaftElement};
+pub use error::{Error, Result};
+pub use material::{Material, ShearProperty, TemperatureTable};
+pub use model::{
+    Dof, DofSelection, GlobalMatrix, Location, Rotor, RotorBuilder, STANDARD_GRAVITY, ShaftSegment,
+};
+pub use section::CircularSection;
+pub use support::{CoefficientTable, LinearBearing, StaticBehaviour, Support, SupportCoefficients};

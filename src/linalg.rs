@@ -1,0 +1,132 @@
+//! Glue to faer: a sparse LU that refuses singular systems.
+//!
+//! [`SparseLu`] equilibrates the matrix symmetrically by its diagonal (`D A D` with
+//! `D = diag(|a_ii|^{-1/2})`, which removes the disparity of translational and rotational
+//! units), factors it with faer's sparse LU with partial pivoting, and estimates the 1-norm
+//! condition number of the equilibrated matrix with Hager's method (Higham 2002, Alg. 15.1). A
+//! system whose estimate exceeds [`SINGULAR_CONDITION`] is reported as singular instead of
+//! being solved into noise.
+
+use crate::error::{Error, Result};
+use crate::model::GlobalMatrix;
+use faer::linalg::solvers::Solve;
+use faer::sparse::linalg::solvers::Lu;
+use faer::sparse::{SparseColMat, Triplet};
+use faer::{Col, ColMut};
+
+/// Condition-number estimate of the equilibrated matrix above which a system is singular.
+pub const SINGULAR_CONDITION: f64 = 1e14;
+
+/// A factored sparse square system `A x = b`.
+pub(crate) struct SparseLu {
+    lu: Lu<usize, f64>,
+    scale: Vec<f64>,
+    condition: f64,
+}
+
+impl SparseLu {
+    /// Factors `a`; `what` and `hint` describe the system in a [`Error::Singular`].
+    pub(crate) fn new(a: &GlobalMatrix, what: &'static str, hint: &'static str) -> Result<Self> {
+        let n = a.nrows();
+        let mut scale = vec![1.0; n];
+        for (j, s) in scale.iter_mut().enumerate() {
+            let d = a
+                .row_idx_of_col(j)
+                .zip(a.val_of_col(j))
+                .find(|(i, _)| *i == j)
+                .map_or(0.0, |(_, v)| v.abs());
+            if d.is_finite() && d > 0.0 {
+                *s = 1.0 / d.sqrt();
+            }
+        }
+        let mut triplets = Vec::with_capacity(a.compute_nnz());
+        for j in 0..n {
+            for (i, &v) in a.row_idx_of_col(j).zip(a.val_of_col(j)) {
+                if !v.is_finite() {
+                    return Err(Error::Numerical {
+                        what,
+                        reason: format!("non-finite matrix entry ({i}, {j}) = {v}"),
+                    });
+                }
+                triplets.push(Triplet::new(i, j, scale[i] * v * scale[j]));
+            }
+        }
+        let scaled =
+            SparseColMat::try_new_from_triplets(n, n, &triplets).map_err(|e| Error::Numerical {
+                what,
+                reason: format!("{e:?}"),
+            })?;
+        let singular = |condition| Error::Singular {
+            what,
+            condition,
+            hint,
+        };
+        let lu = scaled.sp_lu().map_err(|_| singular(f64::INFINITY))?;
+        let mut this = Self {
+            lu,
+            scale,
+            condition: 0.0,
+        };
+        let condition = norm_1(&scaled) * this.inverse_norm_1(n);
+        if !(condition.is_finite() && condition < SINGULAR_CONDITION) {
+            return Err(singular(condition));
+        }
+        this.condition = condition;
+        Ok(this)
+    }
+
+    /// Estimated 1-norm condition number of the equilibrated matrix.
+    pub(crate) fn condition(&self) -> f64 {
+        self.condition
+    }
+
+    /// Solves `A x = b` in place (`rhs` holds `b` on entry, `x` on return).
+    pub(crate) fn solve_in_place(&self, rhs: &mut [f64]) {
+        for (r, s) in rhs.iter_mut().zip(&self.scale) {
+            *r *= s;
+        }
+        self.lu
+            .solve_in_place(ColMut::from_slice_mut(rhs).as_mat_mut());
+        for (r, s) in rhs.iter_mut().zip(&self.scale) {
+            *r *= s;
+        }
+    }
+
+    /// Hager's estimate of ‖A⁻¹‖₁ of the equilibrated matrix.
+    fn inverse_norm_1(&self, n: usize) -> f64 {
+        let mut x = Col::<f64>::from_fn(n, |_| 1.0 / n as f64);
+        let mut estimate = 0.0;
+        for _ in 0..5 {
+            let mut y = x.clone();
+            self.lu.solve_in_place(y.as_mat_mut());
+            estimate = y.iter().map(|v| v.abs()).sum::<f64>();
+            if !estimate.is_finite() {
+                return f64::INFINITY;
+            }
+            let mut z = Col::<f64>::from_fn(n, |i| if y[i] >= 0.0 { 1.0 } else { -1.0 });
+            self.lu.solve_transpose_in_place(z.as_mat_mut());
+            let (j, zmax) = z
+                .iter()
+                .map(|v| v.abs())
+                .enumerate()
+                .fold((0, 0.0), |acc, (i, v)| if v > acc.1 { (i, v) } else { acc });
+            let ztx: f64 = z.iter().zip(x.iter()).map(|(a, b)| a * b).sum();
+            if !zmax.is_finite() {
+                return f64::INFINITY;
+            }
+            if zmax <= ztx {
+                break;
+            }
+            x = Col::zeros(n);
+            x[j] = 1.0;
+        }
+        estimate
+    }
+}
+
+/// Maximum absolute column sum.
+fn norm_1(a: &GlobalMatrix) -> f64 {
+    (0..a.ncols())
+        .map(|j| a.val_of_col(j).iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+}

@@ -1,0 +1,196 @@
+//! Elastic materials, with optional temperature tables for the thermal analyses.
+
+use crate::error::{Error, Result, finite, positive};
+
+/// How the shear stiffness of a material is given: either is a common input.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ShearProperty {
+    /// Poisson's ratio ν \[-\], so that G = E / (2 (1 + ν)).
+    PoissonRatio(f64),
+    /// Shear modulus G \[Pa\], so that ν = E / (2 G) − 1.
+    ShearModulus(f64),
+}
+
+/// A property tabulated against temperature, interpolated linearly and held constant outside
+/// the table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TemperatureTable {
+    temperatures: Vec<f64>,
+    values: Vec<f64>,
+}
+
+impl TemperatureTable {
+    /// A table from strictly increasing temperatures \[°C\] and the property's values there.
+    ///
+    /// # Errors
+    /// [`Error::InvalidTable`] if empty, of unequal lengths, not strictly increasing, or not finite.
+    pub fn new(temperatures: Vec<f64>, values: Vec<f64>) -> Result<Self> {
+        let bad = |reason: &str| Error::InvalidTable {
+            field: "temperature table".into(),
+            reason: reason.into(),
+        };
+        if temperatures.is_empty() {
+            return Err(bad("no entries"));
+        }
+        if temperatures.len() != values.len() {
+            return Err(bad("temperatures and values differ in length"));
+        }
+        if temperatures.iter().chain(&values).any(|v| !v.is_finite()) {
+            return Err(bad("every entry must be finite"));
+        }
+        if temperatures.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(bad("temperatures must be strictly increasing"));
+        }
+        Ok(Self {
+            temperatures,
+            values,
+        })
+    }
+
+    /// Tabulated temperatures \[°C\].
+    pub fn temperatures(&self) -> &[f64] {
+        &self.temperatures
+    }
+
+    /// Tabulated values.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The value at `temperature` \[°C\], linear between entries, constant beyond the ends.
+    pub fn at(&self, temperature: f64) -> f64 {
+        let (i, j, t) = crate::interp::locate(&self.temperatures, temperature);
+        self.values[i] + t * (self.values[j] - self.values[i])
+    }
+}
+
+/// An isotropic linear-elastic material.
+///
+/// ```
+/// use rotordyn::{Material, ShearProperty};
+/// let steel = Material::new("steel", 7850.0, 200e9, ShearProperty::PoissonRatio(0.3))
+///     .with_thermal_expansion(1.2e-5);
+/// assert!((steel.shear_modulus() - 200e9 / 2.6).abs() < 1.0);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Material {
+    /// A name for reports.
+    pub name: String,
+    /// Density ρ \[kg/m³\].
+    pub density: f64,
+    /// Young's modulus E \[Pa\] at the reference temperature.
+    pub youngs_modulus: f64,
+    /// Poisson's ratio or shear modulus.
+    pub shear: ShearProperty,
+    /// Secant coefficient of thermal expansion α \[1/K\], if known.
+    pub thermal_expansion: Option<f64>,
+    /// Young's modulus \[Pa\] against temperature \[°C\], if known.
+    pub youngs_modulus_table: Option<TemperatureTable>,
+    /// Instantaneous thermal expansion coefficient \[1/K\] against temperature \[°C\], if known.
+    pub thermal_expansion_table: Option<TemperatureTable>,
+}
+
+impl Material {
+    /// A material from density ρ \[kg/m³\], Young's modulus E \[Pa\] and its shear property.
+    /// Values are checked by [`Material::validate`] (called by the rotor builder).
+    pub fn new(
+        name: impl Into<String>,
+        density: f64,
+        youngs_modulus: f64,
+        shear: ShearProperty,
+    ) -> Self {
+        Self {
+            name: name.into(),
+            density,
+            youngs_modulus,
+            shear,
+            thermal_expansion: None,
+            youngs_modulus_table: None,
+            thermal_expansion_table: None,
+        }
+    }
+
+    /// The paper's shaft steel (Table 1): ρ = 7850 kg/m³, E = 200 GPa, ν = 0.3.
+    pub fn paper_steel() -> Self {
+        Self::new(
+            "steel (Tang et al., Table 1)",
+            7850.0,
+            200e9,
+            ShearProperty::PoissonRatio(0.3),
+        )
+    }
+
+    /// Sets the thermal expansion coefficient α \[1/K\].
+    pub fn with_thermal_expansion(mut self, alpha: f64) -> Self {
+        self.thermal_expansion = Some(alpha);
+        self
+    }
+
+    /// Sets the table E(T) \[Pa\] over \[°C\].
+    pub fn with_youngs_modulus_table(mut self, table: TemperatureTable) -> Self {
+        self.youngs_modulus_table = Some(table);
+        self
+    }
+
+    /// Sets the table α(T) \[1/K\] over \[°C\].
+    pub fn with_thermal_expansion_table(mut self, table: TemperatureTable) -> Self {
+        self.thermal_expansion_table = Some(table);
+        self
+    }
+
+    /// Shear modulus G \[Pa\].
+    pub fn shear_modulus(&self) -> f64 {
+        match self.shear {
+            ShearProperty::PoissonRatio(nu) => self.youngs_modulus / (2.0 * (1.0 + nu)),
+            ShearProperty::ShearModulus(g) => g,
+        }
+    }
+
+    /// Poisson's ratio ν \[-\].
+    pub fn poisson_ratio(&self) -> f64 {
+        match self.shear {
+            ShearProperty::PoissonRatio(nu) => nu,
+            ShearProperty::ShearModulus(g) => self.youngs_modulus / (2.0 * g) - 1.0,
+        }
+    }
+
+    /// Checks every property; `context` names the material's use in error messages.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a non-finite or non-positive density, modulus or shear
+    /// modulus, a Poisson's ratio outside (−1, 0.5), or a non-finite expansion coefficient.
+    pub fn validate(&self, context: &str) -> Result<()> {
+        positive(format!("{context}: density"), self.density)?;
+        positive(format!("{context}: youngs_modulus"), self.youngs_modulus)?;
+        match self.shear {
+            ShearProperty::ShearModulus(g) => {
+                positive(format!("{context}: shear_modulus"), g)?;
+            }
+            ShearProperty::PoissonRatio(_) => {}
+        }
+        let nu = self.poisson_ratio();
+        if !(nu.is_finite() && nu > -1.0 && nu < 0.5) {
+            return Err(Error::InvalidParameter {
+                field: format!("{context}: poisson_ratio"),
+                value: nu,
+                reason: "must lie in (-1, 0.5)",
+            });
+        }
+        if let Some(alpha) = self.thermal_expansion {
+            finite(format!("{context}: thermal_expansion"), alpha)?;
+        }
+        let bad_modulus = self
+            .youngs_modulus_table
+            .iter()
+            .flat_map(|t| t.values())
+            .find(|&&e| e <= 0.0);
+        if let Some(&e) = bad_modulus {
+            return Err(Error::InvalidParameter {
+                field: format!("{context}: youngs_modulus_table"),
+                value: e,
+                reason: "every modulus must be > 0",
+            });
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,342 @@
+//! [`RotorBuilder`]: compose shaft segments, disks, point masses, supports and constraints,
+//! then validate everything at once in [`RotorBuilder::build`].
+
+use super::dof::Dof;
+use super::rotor::{Attached, Rotor, SupportAt};
+use crate::element::{BeamTheory, Disk, PointMass, ShaftElement};
+use crate::error::{Error, Result, finite};
+use crate::material::Material;
+use crate::section::CircularSection;
+use crate::support::Support;
+use std::sync::Arc;
+
+/// Standard gravity \[m/s²\].
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+
+/// A uniform shaft segment, split into `elements` equal shaft elements.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShaftSegment {
+    /// Segment length \[m\].
+    pub length: f64,
+    /// Cross-section (outer and inner diameter).
+    pub section: CircularSection,
+    /// Material.
+    pub material: Material,
+    /// Number of equal elements, ≥ 1.
+    pub elements: usize,
+}
+
+impl ShaftSegment {
+    /// A solid segment of `length` \[m\] and `diameter` \[m\], one element.
+    pub fn solid(length: f64, diameter: f64, material: &Material) -> Self {
+        Self {
+            length,
+            section: CircularSection::solid(diameter),
+            material: material.clone(),
+            elements: 1,
+        }
+    }
+
+    /// A hollow segment of `length`, `outer_diameter` and `inner_diameter` \[m\], one element.
+    pub fn hollow(
+        length: f64,
+        outer_diameter: f64,
+        inner_diameter: f64,
+        material: &Material,
+    ) -> Self {
+        Self {
+            length,
+            section: CircularSection::hollow(outer_diameter, inner_diameter),
+            material: material.clone(),
+            elements: 1,
+        }
+    }
+
+    /// Splits the segment into `n` equal elements.
+    pub fn with_elements(mut self, n: usize) -> Self {
+        self.elements = n;
+        self
+    }
+}
+
+/// Where something is attached: a node index, or an axial position that must be a node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Location {
+    /// Node index, from 0 at the left end.
+    Node(usize),
+    /// Axial position z \[m\] from the left end; must coincide with a node (to 1e-9 of the
+    /// shaft length).
+    Position(f64),
+}
+
+impl From<usize> for Location {
+    fn from(node: usize) -> Self {
+        Location::Node(node)
+    }
+}
+
+/// Builds a [`Rotor`]. Setters never fail; [`RotorBuilder::build`] validates everything.
+///
+/// ```
+/// use rotordyn::{Disk, LinearBearing, Location, Material, RotorBuilder, ShaftSegment};
+/// let steel = Material::paper_steel();
+/// let rotor = RotorBuilder::new()
+///     .shaft(ShaftSegment::solid(0.5, 0.05, &steel).with_elements(10))
+///     .disk(Location::Position(0.25), Disk::new(10.0, 0.05, 0.1))
+///     .support(0, LinearBearing::isotropic(1e7, 0.0)?)
+///     .support(10, LinearBearing::isotropic(1e7, 0.0)?)
+///     .build()?;
+/// assert_eq!(rotor.n_nodes(), 11);
+/// # Ok::<(), rotordyn::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct RotorBuilder {
+    segments: Vec<ShaftSegment>,
+    disks: Vec<(Location, Disk)>,
+    point_masses: Vec<(Location, PointMass)>,
+    supports: Vec<(Location, Location, Arc<dyn Support>)>,
+    constraints: Vec<(Location, Vec<Dof>)>,
+    gravity: [f64; 3],
+    theory: BeamTheory,
+}
+
+impl Default for RotorBuilder {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl RotorBuilder {
+    /// An empty model with gravity `[0, −9.80665, 0]` m/s² and Timoshenko elements.
+    pub fn new() -> Self {
+        Self {
+            segments: Vec::new(),
+            disks: Vec::new(),
+            point_masses: Vec::new(),
+            supports: Vec::new(),
+            constraints: Vec::new(),
+            gravity: [0.0, -STANDARD_GRAVITY, 0.0],
+            theory: BeamTheory::Timoshenko,
+        }
+    }
+
+    /// Appends a shaft segment to the right end.
+    pub fn shaft(mut self, segment: ShaftSegment) -> Self {
+        self.segments.push(segment);
+        self
+    }
+
+    /// The beam model of all shaft elements (default [`BeamTheory::Timoshenko`]).
+    pub fn beam_theory(mut self, theory: BeamTheory) -> Self {
+        self.theory = theory;
+        self
+    }
+
+    /// Adds a rigid disk.
+    pub fn disk(mut self, at: impl Into<Location>, disk: Disk) -> Self {
+        self.disks.push((at.into(), disk));
+        self
+    }
+
+    /// Adds a point mass.
+    pub fn point_mass(mut self, at: impl Into<Location>, mass: PointMass) -> Self {
+        self.point_masses.push((at.into(), mass));
+        self
+    }
+
+    /// Adds a support acting on and sensing the same node.
+    pub fn support(self, at: impl Into<Location>, support: impl Support + 'static) -> Self {
+        let at = at.into();
+        self.support_shared(at, at, Arc::new(support))
+    }
+
+    /// Adds a support whose force acts at `at` and responds to the motion of `sensor_at`
+    /// (a non-collocated sensor).
+    pub fn support_with_sensor(
+        self,
+        at: impl Into<Location>,
+        sensor_at: impl Into<Location>,
+        support: impl Support + 'static,
+    ) -> Self {
+        self.support_shared(at.into(), sensor_at.into(), Arc::new(support))
+    }
+
+    /// Adds an already shared support (actuator at `at`, sensor at `sensor_at`).
+    pub fn support_shared(
+        mut self,
+        at: Location,
+        sensor_at: Location,
+        support: Arc<dyn Support>,
+    ) -> Self {
+        self.supports.push((at, sensor_at, support));
+        self
+    }
+
+    /// Fixes the given DOFs of a node.
+    pub fn constrain(mut self, at: impl Into<Location>, dofs: &[Dof]) -> Self {
+        self.constraints.push((at.into(), dofs.to_vec()));
+        self
+    }
+
+    /// Pinned node: x and y fixed, rotations free.
+    pub fn pinned(self, at: impl Into<Location>) -> Self {
+        self.constrain(at, &[Dof::X, Dof::Y])
+    }
+
+    /// Clamped node: x, y, θx and θy fixed.
+    pub fn clamped(self, at: impl Into<Location>) -> Self {
+        self.constrain(at, &Dof::LATERAL)
+    }
+
+    /// Gravitational acceleration vector \[m/s²\] (default `[0, −9.80665, 0]`).
+    pub fn gravity(mut self, g: [f64; 3]) -> Self {
+        self.gravity = g;
+        self
+    }
+
+    /// Validates the inputs and builds the model.
+    ///
+    /// # Errors
+    /// [`Error::EmptyModel`] without shaft segments; [`Error::InvalidParameter`] for a
+    /// non-finite or non-positive length, diameter, mass or modulus, or zero elements in a
+    /// segment; [`Error::InnerDiameterTooLarge`]; [`Error::NodeOutOfRange`];
+    /// [`Error::NotANode`]; [`Error::DuplicateConstraint`].
+    pub fn build(self) -> Result<Rotor> {
+        if self.segments.is_empty() {
+            return Err(Error::EmptyModel);
+        }
+        let mut node_positions = vec![0.0];
+        let mut elements = Vec::new();
+        let mut element_segment = Vec::new();
+        for (s, seg) in self.segments.iter().enumerate() {
+            let context = format!("shaft segment {s}");
+            if seg.elements == 0 {
+                return Err(Error::InvalidParameter {
+                    field: format!("{context}: elements"),
+                    value: 0.0,
+                    reason: "must be at least 1",
+                });
+            }
+            crate::error::positive(format!("{context}: length"), seg.length)?;
+            seg.section.validate(&context)?;
+            seg.material.validate(&format!("{context}: material"))?;
+            let length = seg.length / seg.elements as f64;
+            let start = node_positions[node_positions.len() - 1];
+            for k in 1..=seg.elements {
+                elements.push(ShaftElement::new(
+                    length,
+                    seg.section,
+                    &seg.material,
+                    self.theory,
+                )?);
+                element_segment.push(s);
+                node_positions.push(start + seg.length * k as f64 / seg.elements as f64);
+            }
+        }
+        let nodes = Nodes(&node_positions);
+
+        let disks = nodes.attach(&self.disks, "disk", Disk::validate)?;
+        let point_masses = nodes.attach(&self.point_masses, "point mass", PointMass::validate)?;
+        let supports = self
+            .supports
+            .iter()
+            .enumerate()
+            .map(|(i, (at, sensor, support))| {
+                let what = format!("support {i}");
+                Ok(SupportAt {
+                    node: nodes.resolve(*at, &what)?,
+                    sensor_node: nodes.resolve(*sensor, &format!("{what} sensor"))?,
+                    support: Arc::clone(support),
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let mut constraints = Vec::new();
+        for (i, (at, dofs)) in self.constraints.iter().enumerate() {
+            let node = nodes.resolve(*at, &format!("constraint {i}"))?;
+            for &dof in dofs {
+                if constraints.contains(&(node, dof)) {
+                    return Err(Error::DuplicateConstraint {
+                        node,
+                        dof: dof.name(),
+                    });
+                }
+                constraints.push((node, dof));
+            }
+        }
+        constraints.sort();
+        for (i, g) in self.gravity.iter().enumerate() {
+            finite(format!("gravity[{i}]"), *g)?;
+        }
+
+        Ok(Rotor {
+            node_positions,
+            elements,
+            element_segment,
+            segments: self.segments,
+            disks,
+            point_masses,
+            supports,
+            constraints,
+            gravity: self.gravity,
+        })
+    }
+}
+
+/// Resolves [`Location`]s against the node positions.
+struct Nodes<'a>(&'a [f64]);
+
+impl Nodes<'_> {
+    /// Validates items and resolves their locations; `kind` names them in errors.
+    fn attach<T: Copy>(
+        &self,
+        items: &[(Location, T)],
+        kind: &str,
+        validate: impl Fn(&T, &str) -> Result<()>,
+    ) -> Result<Vec<Attached<T>>> {
+        items
+            .iter()
+            .enumerate()
+            .map(|(i, (at, item))| {
+                let what = format!("{kind} {i}");
+                validate(item, &what)?;
+                Ok(Attached {
+                    node: self.resolve(*at, &what)?,
+                    item: *item,
+                })
+            })
+            .collect()
+    }
+
+    fn resolve(&self, at: Location, what: &str) -> Result<usize> {
+        let n_nodes = self.0.len();
+        match at {
+            Location::Node(node) if node < n_nodes => Ok(node),
+            Location::Node(node) => Err(Error::NodeOutOfRange {
+                what: what.into(),
+                node,
+                n_nodes,
+            }),
+            Location::Position(z) => {
+                finite(format!("{what}: position"), z)?;
+                let (nearest, nearest_position) = self
+                    .0
+                    .iter()
+                    .copied()
+                    .enumerate()
+                    .min_by(|a, b| (a.1 - z).abs().total_cmp(&(b.1 - z).abs()))
+                    .unwrap_or((0, 0.0));
+                let tolerance = 1e-9 * self.0[n_nodes - 1].max(1e-3);
+                if (nearest_position - z).abs() <= tolerance {
+                    Ok(nearest)
+                } else {
+                    Err(Error::NotANode {
+                        what: what.into(),
+                        position: z,
+                        nearest,
+                        nearest_position,
+                    })
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,135 @@
+//! The validated rotor model.
+
+use super::builder::ShaftSegment;
+use super::dof::{DOF_PER_NODE, Dof, DofSelection};
+use crate::element::{Disk, PointMass, ShaftElement};
+use crate::support::Support;
+use std::sync::Arc;
+
+/// Something attached to one node of the rotor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Attached<T> {
+    /// Node index.
+    pub node: usize,
+    /// The attached item.
+    pub item: T,
+}
+
+/// A support acting at an actuator node, reacting to the motion of a sensor node.
+///
+/// For ordinary bearings the two are the same node. The support's force on the rotor, applied
+/// at `node`, is `−K(ω) u_s − C(ω) u̇_s` with `u_s` the (x, y) translations of `sensor_node`.
+#[derive(Debug, Clone)]
+pub struct SupportAt {
+    /// Node where the support force acts.
+    pub node: usize,
+    /// Node whose displacement the support responds to.
+    pub sensor_node: usize,
+    /// The support model.
+    pub support: Arc<dyn Support>,
+}
+
+/// A validated shaft–disk–support model, built by [`RotorBuilder`](crate::RotorBuilder).
+///
+/// Nodes are numbered from 0 at the left end (lowest z); shaft element `e` joins nodes `e` and
+/// `e + 1`. The global DOF numbering is documented in [`dof`](crate::model::dof).
+#[derive(Debug, Clone)]
+pub struct Rotor {
+    pub(crate) node_positions: Vec<f64>,
+    pub(crate) elements: Vec<ShaftElement>,
+    pub(crate) element_segment: Vec<usize>,
+    pub(crate) segments: Vec<ShaftSegment>,
+    pub(crate) disks: Vec<Attached<Disk>>,
+    pub(crate) point_masses: Vec<Attached<PointMass>>,
+    pub(crate) supports: Vec<SupportAt>,
+    pub(crate) constraints: Vec<(usize, Dof)>,
+    pub(crate) gravity: [f64; 3],
+}
+
+impl Rotor {
+    /// Number of nodes.
+    pub fn n_nodes(&self) -> usize {
+        self.node_positions.len()
+    }
+
+    /// Number of global DOFs, 5 per node.
+    pub fn n_dofs(&self) -> usize {
+        DOF_PER_NODE * self.n_nodes()
+    }
+
+    /// Axial node positions z \[m\], increasing from 0.
+    pub fn node_positions(&self) -> &[f64] {
+        &self.node_positions
+    }
+
+    /// Total shaft length \[m\].
+    pub fn length(&self) -> f64 {
+        self.node_positions.last().copied().unwrap_or(0.0)
+    }
+
+    /// Shaft elements; element `e` joins nodes `e` and `e + 1`.
+    pub fn elements(&self) -> &[ShaftElement] {
+        &self.elements
+    }
+
+    /// The shaft segments as given to the builder, left to right.
+    pub fn segments(&self) -> &[ShaftSegment] {
+        &self.segments
+    }
+
+    /// Index into [`Rotor::segments`] of the segment each element belongs to.
+    pub fn element_segments(&self) -> &[usize] {
+        &self.element_segment
+    }
+
+    /// Disks and their nodes.
+    pub fn disks(&self) -> &[Attached<Disk>] {
+        &self.disks
+    }
+
+    /// Point masses and their nodes.
+    pub fn point_masses(&self) -> &[Attached<PointMass>] {
+        &self.point_masses
+    }
+
+    /// Supports with their actuator and sensor nodes.
+    pub fn supports(&self) -> &[SupportAt] {
+        &self.supports
+    }
+
+    /// Constrained (fixed) DOFs as `(node, dof)`, sorted.
+    pub fn constraints(&self) -> &[(usize, Dof)] {
+        &self.constraints
+    }
+
+    /// Gravitational acceleration vector \[m/s²\].
+    pub fn gravity(&self) -> [f64; 3] {
+        self.gravity
+    }
+
+    /// Total mass of shaft, disks and point masses \[kg\].
+    pub fn total_mass(&self) -> f64 {
+        self.elements.iter().map(ShaftElement::mass).sum::<f64>()
+            + self.disks.iter().map(|d| d.item.mass).sum::<f64>()
+            + self.point_masses.iter().map(|p| p.item.mass).sum::<f64>()
+    }
+
+    /// True if global DOF `index` is constrained.
+    pub fn is_constrained(&self, index: usize) -> bool {
+        let (node, dof) = Dof::of_global(index);
+        self.constraints.binary_search(&(node, dof)).is_ok()
+    }
+
+    /// The unconstrained lateral DOFs `[x, y, θx, θy]` of every node, in global order: the
+    /// system on which bending analyses work (axial motion is decoupled).
+    pub fn free_lateral_dofs(&self) -> DofSelection {
+        DofSelection::from_predicate(self.n_dofs(), |i| {
+            Dof::of_global(i).1 != Dof::Z && !self.is_constrained(i)
+        })
+    }
+
+    /// All unconstrained DOFs, lateral and axial.
+    pub fn free_dofs(&self) -> DofSelection {
+        DofSelection::from_predicate(self.n_dofs(), |i| !self.is_constrained(i))
+    }
+}

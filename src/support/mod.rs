@@ -1,0 +1,111 @@
+//! Supports: what connects the rotor to the ground.
+//!
+//! A support acts on the lateral translations (x, y) of one rotor node with a 2×2 stiffness
+//! and damping that may depend on the frequency ω of the motion (errata E6: ω is the whirl
+//! frequency, which equals the spin speed only for the synchronous response). The force the
+//! support exerts on the rotor is
+//!
+//! ```text
+//! f = −K(ω) u_s − C(ω) u̇_s,      u_s = (x, y) at the support's sensor node
+//! ```
+//!
+//! applied at its actuator node. For ordinary bearings sensor and actuator are the same node;
+//! a magnetic bearing may measure elsewhere (non-collocated sensor).
+//!
+//! Everything a rotor analysis needs from a support goes through the [`Support`] trait, so a
+//! linear bearing ([`LinearBearing`]) and a magnetic bearing plug into
+//! [`RotorBuilder::support`](crate::RotorBuilder::support) the same way.
+
+mod linear;
+
+pub use linear::{CoefficientTable, LinearBearing};
+
+use crate::Result;
+use std::fmt;
+
+/// Stiffness and damping of a support at one frequency, in the (x, y) plane.
+///
+/// Index order `[i][j]`: force along `i` per displacement (velocity) along `j`, `0 = x`, `1 = y`.
+/// So `stiffness[0][1]` is k_xy.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SupportCoefficients {
+    /// Stiffness \[N/m\].
+    pub stiffness: [[f64; 2]; 2],
+    /// Damping \[N·s/m\].
+    pub damping: [[f64; 2]; 2],
+}
+
+impl SupportCoefficients {
+    /// Isotropic, uncoupled coefficients: k_xx = k_yy = `k`, c_xx = c_yy = `c`.
+    pub fn isotropic(k: f64, c: f64) -> Self {
+        Self {
+            stiffness: [[k, 0.0], [0.0, k]],
+            damping: [[c, 0.0], [0.0, c]],
+        }
+    }
+
+    /// True if every coefficient is finite.
+    pub fn is_finite(&self) -> bool {
+        self.stiffness
+            .iter()
+            .chain(self.damping.iter())
+            .flatten()
+            .all(|v| v.is_finite())
+    }
+}
+
+/// How a support carries constant (static) loads, per axis (x, y).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StaticBehaviour {
+    /// Per axis `[x, y]`: `true` if the support drives the static displacement at its sensor to
+    /// zero along that axis, carrying whatever force that takes. This is a feedback loop with
+    /// integral action, e.g. a PID magnetic bearing with k_ic > 0 (errata E13).
+    pub holds_position: [bool; 2],
+    /// Static stiffness \[N/m\], `[i][j]` as in [`SupportCoefficients`]; rows of held axes are
+    /// ignored.
+    pub stiffness: [[f64; 2]; 2],
+}
+
+impl StaticBehaviour {
+    /// A plain static stiffness on both axes.
+    pub fn stiffness(stiffness: [[f64; 2]; 2]) -> Self {
+        Self {
+            holds_position: [false; 2],
+            stiffness,
+        }
+    }
+
+    /// Position held at zero on both axes.
+    pub fn holds_position() -> Self {
+        Self {
+            holds_position: [true; 2],
+            stiffness: [[0.0; 2]; 2],
+        }
+    }
+}
+
+/// A support model: anything that gives 2×2 stiffness and damping at a frequency.
+///
+/// Implementors must be thread-safe and cheap to share: rotors hold supports as
+/// `Arc<dyn Support>`, and sweeps evaluate them from several threads.
+pub trait Support: fmt::Debug + Send + Sync {
+    /// Stiffness and damping at the motion frequency `omega` \[rad/s\].
+    ///
+    /// # Errors
+    /// If `omega` is outside the support's domain (for example ω ≤ 0 where the damping of a
+    /// feedback loop, Im Z/ω, is undefined) or its coefficients are not finite there.
+    fn coefficients(&self, omega: f64) -> Result<SupportCoefficients>;
+
+    /// Whether [`Support::coefficients`] changes with `omega`.
+    fn is_frequency_dependent(&self) -> bool;
+
+    /// How the support carries static loads. The default is the stiffness at ω = 0.
+    ///
+    /// # Errors
+    /// Whatever [`Support::coefficients`] returns at ω = 0.
+    fn static_behaviour(&self) -> Result<StaticBehaviour> {
+        Ok(StaticBehaviour::stiffness(
+            self.coefficients(0.0)?.stiffness,
+        ))
+    }
+}
