@@ -1,14 +1,20 @@
 //! The paper study of Tang et al. (thermal → mechanical → rotordynamic), end to end.
 //!
-//! **Work in progress.** The full study (AMB coefficients, Campbell diagram, bias-current,
-//! speed and temperature studies with figures) arrives with the later parts of the crate. For
-//! now this example builds the paper's shaft–disk model (our reading of Table 1, see
-//! docs/theory.md), prints its layout and mass, and its static sag under gravity (g = 10 m/s²
-//! as in the paper) with the two AMB nodes held rigidly in place of the bearings.
+//! **Work in progress.** The full study (Campbell diagram, bias-current, speed and temperature
+//! studies with figures) arrives with the later parts of the crate. For now this example builds
+//! the paper's rotor (our reading of Table 1, see docs/theory.md and shared notes: 16 nodes,
+//! disk at node 8, AMBs at nodes 5 and 10, counted from 1) on two Table 1 magnetic bearings,
+//! prints the bearing coefficients at the study speeds, and the static state under gravity
+//! (g = 10 m/s² as in the paper) both ways: with integral action holding the sensors (the
+//! consistent model, errata E13) and with K_amb frozen at 838 rad/s (the paper's).
 
-use rotordyn::{Disk, Material, RotorBuilder, ShaftSegment, Statics};
+use rotordyn::support::magnetic::Axis;
+use rotordyn::{
+    Disk, MagneticBearing, Material, Rotor, RotorBuilder, ShaftSegment, StaticSupportModel, Statics,
+};
 
-fn main() -> Result<(), rotordyn::Error> {
+/// The paper rotor at bias current `ib` \[A\].
+fn paper_rotor(ib: f64) -> rotordyn::Result<Rotor> {
     let steel = Material::paper_steel();
     // (length, diameter, elements) of L1..L6 [m]; 15 elements, 16 nodes.
     let segments = [
@@ -22,47 +28,61 @@ fn main() -> Result<(), rotordyn::Error> {
     let builder = segments.iter().fold(RotorBuilder::new(), |b, &(l, d, n)| {
         b.shaft(ShaftSegment::solid(l, d, &steel).with_elements(n))
     });
-    let rotor = builder
+    builder
         .disk(7, Disk::paper())
-        .pinned(4)
-        .pinned(9)
+        .support(4, MagneticBearing::paper_table1(ib)?)
+        .support(9, MagneticBearing::paper_table1(ib)?)
         .gravity([0.0, -10.0, 0.0])
-        .build()?;
+        .build()
+}
 
+fn main() -> Result<(), rotordyn::Error> {
+    let ib = 3.0;
+    let rotor = paper_rotor(ib)?;
+    let amb = MagneticBearing::paper_table1(ib)?;
     let shaft_mass: f64 = rotor.elements().iter().map(|e| e.mass()).sum();
-    println!("rotordyn paper study: work in progress (modal, AMB and response analyses pending).");
+    println!("rotordyn paper study: work in progress (modal and response analyses pending).");
     println!(
-        "paper rotor: {} nodes, {} elements",
+        "paper rotor: {} nodes, {} elements, shaft mass {shaft_mass:.4} kg, total {:.4} kg",
         rotor.n_nodes(),
-        rotor.elements().len()
-    );
-    let z_mm: Vec<String> = rotor
-        .node_positions()
-        .iter()
-        .map(|z| format!("{:.1}", z * 1e3))
-        .collect();
-    println!("node positions [mm]: {}", z_mm.join(", "));
-    println!(
-        "shaft mass {shaft_mass:.4} kg, total with disk {:.4} kg",
+        rotor.elements().len(),
         rotor.total_mass()
     );
-
-    let sol = Statics::new(&rotor).solve()?;
-    println!("static sag with rigid supports at nodes 5 and 10 (1-based):");
-    for (node, u) in sol.displacements.iter().enumerate() {
+    println!(
+        "AMB (Table 1, Ib = {ib} A): k_x = {:.5e} N/m, k_i = {:.5} N/A",
+        amb.displacement_stiffness(),
+        amb.current_stiffness()
+    );
+    for omega in [628.0, 838.0, 1047.0, 1257.0] {
+        let c = amb.equivalent_coefficients(Axis::X, omega)?;
         println!(
-            "  node {:2}: y = {:+.4e} m, theta_x = {:+.4e} rad",
-            node + 1,
-            u[1],
-            u[3]
+            "  omega = {omega:6.0} rad/s: K_amb = {:.4e} N/m, C_amb = {:.4e} N s/m",
+            c.stiffness, c.damping
         );
     }
-    for r in &sol.constraint_reactions {
+
+    let consistent = Statics::new(&rotor).solve()?;
+    let frozen = Statics::new(&rotor)
+        .support_model(StaticSupportModel::FrozenAt { frequency: 838.0 })
+        .solve()?;
+    println!("static state under gravity (node numbers from 1):");
+    println!("  node   y consistent [m]   y frozen at 838 rad/s [m]");
+    for (node, (a, b)) in consistent
+        .displacements
+        .iter()
+        .zip(&frozen.displacements)
+        .enumerate()
+    {
+        println!("  {:4}   {:+.4e}        {:+.4e}", node + 1, a[1], b[1]);
+    }
+    for (s, at) in rotor.supports().iter().enumerate() {
+        let force = consistent.support_forces[s][1];
+        let current = amb.control_current(Axis::Y, -force, 0.0)?;
         println!(
-            "  reaction at node {} along {}: {:.3} N",
-            r.node + 1,
-            r.dof.name(),
-            r.value
+            "  AMB at node {}: carries {force:.3} N with coil control current {current:+.4} A \
+             (bias {ib} A); frozen model sags {:.3} um there",
+            at.node + 1,
+            -frozen.displacements[at.node][1] * 1e6
         );
     }
     Ok(())

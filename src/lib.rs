@@ -19,4 +19,6 @@ pub use model::{
     Dof, DofSelection, GlobalMatrix, Location, Rotor, RotorBuilder, STANDARD_GRAVITY, ShaftSegment,
 };
 pub use section::CircularSection;
-pub use support::{CoefficientTable, LinearBearing, StaticBehaviour, Support, SupportCoefficients};
+pub use support::{
+    CoefficientTable, LinearBearing, MagneticBearing, StaticBehaviour, Support, SupportCoefficients,
+};

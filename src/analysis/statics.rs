@@ -11,7 +11,9 @@
 //! [ Sᵀ    0 ] [ λ ] = [ 0 ]
 //! ```
 //!
-//! with `B` selecting the actuator DOFs and `Sᵀ` the sensor DOFs. Constrained DOFs are removed;
+//! with `B` selecting the actuator DOFs and `Sᵀ` the sensor DOFs; `K` keeps the held support's
+//! actuator stiffness K_a ([`Support::actuator_stiffness`](crate::Support::actuator_stiffness)),
+//! so its force on the rotor is `−K_a u_a + λ`. Constrained DOFs are removed;
 //! their reactions are recovered from the full residual. Lateral DOFs are always solved; the
 //! axial DOFs are solved too when an axial load or an axial constraint is present.
 
@@ -179,22 +181,21 @@ impl<'a> Statics<'a> {
             })
             .collect::<Result<Vec<_>>>()?;
         let mut triplets = Vec::new();
-        let k_struct = rotor.stiffness_matrix()?;
-        push_triplets(&k_struct, &mut triplets);
-        let mut held = Vec::new(); // (support index, axis, actuator dof, sensor dof)
+        push_triplets(&rotor.stiffness_matrix()?, &mut triplets);
+        // Each support's stiffness entries; a held axis keeps only its actuator stiffness and
+        // becomes a multiplier: (support, axis, actuator dof, sensor dof).
+        let mut entries = Vec::with_capacity(behaviours.len());
+        let mut held = Vec::new();
         for (s, (at, b)) in rotor.supports().iter().zip(&behaviours).enumerate() {
-            for axis in 0..2 {
-                let row = [Dof::X, Dof::Y][axis].global(at.node);
+            let e = at.stiffness_entries(&b.stiffness, b.holds_position);
+            for &(row, col, k) in &e {
+                let k = finite(format!("support {s} static stiffness"), k)?;
+                triplets.push(Triplet::new(row, col, k));
+            }
+            entries.push(e);
+            for (axis, dof) in [Dof::X, Dof::Y].into_iter().enumerate() {
                 if b.holds_position[axis] {
-                    held.push((s, axis, row, [Dof::X, Dof::Y][axis].global(at.sensor_node)));
-                    continue;
-                }
-                for (j, col) in [Dof::X, Dof::Y].into_iter().enumerate() {
-                    let k = finite(
-                        format!("support {s} static stiffness"),
-                        b.stiffness[axis][j],
-                    )?;
-                    triplets.push(Triplet::new(row, col.global(at.sensor_node), k));
+                    held.push((s, axis, dof.global(at.node), dof.global(at.sensor_node)));
                 }
             }
         }
@@ -228,19 +229,19 @@ impl<'a> Statics<'a> {
 
         let q = free.expand_vector(&x[..nf], n);
         let mut support_forces = vec![[0.0; 2]; rotor.supports().len()];
-        for (s, (at, b)) in rotor.supports().iter().zip(&behaviours).enumerate() {
-            let us = [
-                q[Dof::X.global(at.sensor_node)],
-                q[Dof::Y.global(at.sensor_node)],
-            ];
-            for (axis, force) in support_forces[s].iter_mut().enumerate() {
-                if !b.holds_position[axis] {
-                    *force = -(b.stiffness[axis][0] * us[0] + b.stiffness[axis][1] * us[1]);
-                }
+        for ((at, e), force) in rotor
+            .supports()
+            .iter()
+            .zip(&entries)
+            .zip(&mut support_forces)
+        {
+            for &(row, col, k) in e {
+                let axis = usize::from(row == Dof::Y.global(at.node));
+                force[axis] -= k * q[col];
             }
         }
         for (m, &(s, axis, _, _)) in held.iter().enumerate() {
-            support_forces[s][axis] = diag_mean * x[nf + m];
+            support_forces[s][axis] += diag_mean * x[nf + m];
         }
         let kq = mat_vec(&k_total, &q);
         let constraint_reactions = rotor

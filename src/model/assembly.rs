@@ -105,7 +105,10 @@ impl Rotor {
     }
 
     /// Support stiffness and damping matrices at motion frequency `omega` \[rad/s\] (the
-    /// generalization of Eq. 12): entries at (actuator x/y rows, sensor x/y columns).
+    /// generalization of Eq. 12): rows x, y of the actuator node; the actuator stiffness K_a
+    /// ([`Support::actuator_stiffness`](crate::Support::actuator_stiffness)) in the actuator's
+    /// columns, K(ω) − K_a and C(ω) in the sensor's. Collocated, this is K(ω) and C(ω) at the
+    /// node, as Eq. 12.
     ///
     /// # Errors
     /// Whatever a support returns for `omega`, or a support with non-finite coefficients.
@@ -124,19 +127,11 @@ impl Rotor {
                     ),
                 });
             }
-            for (i, row) in [Dof::X, Dof::Y].into_iter().enumerate() {
-                for (j, col) in [Dof::X, Dof::Y].into_iter().enumerate() {
-                    k.add(
-                        row.global(s.node),
-                        col.global(s.sensor_node),
-                        coef.stiffness[i][j],
-                    );
-                    c.add(
-                        row.global(s.node),
-                        col.global(s.sensor_node),
-                        coef.damping[i][j],
-                    );
-                }
+            for (row, col, v) in s.stiffness_entries(&coef.stiffness, [false; 2]) {
+                k.add(row, col, v);
+            }
+            for (row, col, v) in s.damping_entries(&coef.damping) {
+                c.add(row, col, v);
             }
         }
         Ok((k.finish()?, c.finish()?))

@@ -29,6 +29,50 @@ pub struct SupportAt {
     pub support: Arc<dyn Support>,
 }
 
+impl SupportAt {
+    /// Global `(row, column, value)` entries of a support stiffness `total` (2×2, x and y):
+    /// the actuator stiffness K_a on the actuator node's displacement and `total − K_a` on the
+    /// sensor node's. Axes flagged in `held` get only K_a: their remaining force is an unknown
+    /// of the analysis (integral action, errata E13).
+    pub(crate) fn stiffness_entries(
+        &self,
+        total: &[[f64; 2]; 2],
+        held: [bool; 2],
+    ) -> Vec<(usize, usize, f64)> {
+        let local = self.support.actuator_stiffness();
+        let mut out = Vec::with_capacity(8);
+        for (i, row) in LATERAL_XY.into_iter().enumerate() {
+            for (j, dof) in LATERAL_XY.into_iter().enumerate() {
+                let row = row.global(self.node);
+                out.push((row, dof.global(self.node), local[i][j]));
+                if !held[i] {
+                    out.push((row, dof.global(self.sensor_node), total[i][j] - local[i][j]));
+                }
+            }
+        }
+        out
+    }
+
+    /// Global `(row, column, value)` entries of a support damping (2×2): on the sensor node's
+    /// velocity.
+    pub(crate) fn damping_entries(&self, damping: &[[f64; 2]; 2]) -> Vec<(usize, usize, f64)> {
+        let mut out = Vec::with_capacity(4);
+        for (i, row) in LATERAL_XY.into_iter().enumerate() {
+            for (j, dof) in LATERAL_XY.into_iter().enumerate() {
+                out.push((
+                    row.global(self.node),
+                    dof.global(self.sensor_node),
+                    damping[i][j],
+                ));
+            }
+        }
+        out
+    }
+}
+
+/// The two lateral translations a support acts on.
+const LATERAL_XY: [Dof; 2] = [Dof::X, Dof::Y];
+
 /// A validated shaft–disk–support model, built by [`RotorBuilder`](crate::RotorBuilder).
 ///
 /// Nodes are numbered from 0 at the left end (lowest z); shaft element `e` joins nodes `e` and

@@ -6,19 +6,25 @@
 //! support exerts on the rotor is
 //!
 //! ```text
-//! f = −K(ω) u_s − C(ω) u̇_s,      u_s = (x, y) at the support's sensor node
+//! f = −K_a u_a − (K(ω) − K_a) u_s − C(ω) u̇_s
 //! ```
 //!
-//! applied at its actuator node. For ordinary bearings sensor and actuator are the same node;
-//! a magnetic bearing may measure elsewhere (non-collocated sensor).
+//! applied at its actuator node, with `u_a` the (x, y) translations of the actuator node, `u_s`
+//! those of the sensor node and `K_a` the part of the stiffness that acts on the actuator's own
+//! displacement ([`Support::actuator_stiffness`]; the negative stiffness k_x of a magnetic
+//! bearing, zero for ordinary bearings). For ordinary bearings sensor and actuator are the same
+//! node and this is `f = −K(ω) u − C(ω) u̇`; a magnetic bearing may measure elsewhere
+//! (non-collocated sensor).
 //!
 //! Everything a rotor analysis needs from a support goes through the [`Support`] trait, so a
 //! linear bearing ([`LinearBearing`]) and a magnetic bearing plug into
 //! [`RotorBuilder::support`](crate::RotorBuilder::support) the same way.
 
 mod linear;
+pub mod magnetic;
 
 pub use linear::{CoefficientTable, LinearBearing};
+pub use magnetic::MagneticBearing;
 
 use crate::Result;
 use std::fmt;
@@ -98,6 +104,15 @@ pub trait Support: fmt::Debug + Send + Sync {
 
     /// Whether [`Support::coefficients`] changes with `omega`.
     fn is_frequency_dependent(&self) -> bool;
+
+    /// The part K_a \[N/m\] of the stiffness that acts on the displacement of the actuator node
+    /// itself rather than on the sensor's, `[i][j]` as in [`SupportCoefficients`]. It matters
+    /// only for a non-collocated sensor. The default is zero: the whole support responds to its
+    /// sensor. A magnetic bearing returns its negative displacement stiffness k_x (Eq. 10).
+    /// It is part of [`Support::coefficients`] and of a static stiffness, not added to them.
+    fn actuator_stiffness(&self) -> [[f64; 2]; 2] {
+        [[0.0; 2]; 2]
+    }
 
     /// How the support carries static loads. The default is the stiffness at ω = 0.
     ///
