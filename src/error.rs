@@ -83,6 +83,18 @@ pub enum Error {
         /// What usually causes it.
         hint: &'static str,
     },
+    /// An iteration did not converge.
+    #[error(
+        "{what} did not converge in {iterations} iterations (last relative change {change:.3e})"
+    )]
+    NotConverged {
+        /// Which iteration.
+        what: String,
+        /// Iterations done.
+        iterations: usize,
+        /// Relative change of the last iteration.
+        change: f64,
+    },
     /// A numerical kernel failed.
     #[error("numerical failure in {what}: {reason}")]
     Numerical {

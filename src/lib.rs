@@ -11,7 +11,10 @@ pub mod model;
 pub mod section;
 pub mod support;
 
-pub use analysis::{NodalLoad, StaticSolution, StaticSupportModel, Statics};
+pub use analysis::{
+    Modal, ModalSolution, Mode, NodalLoad, StaticSolution, StaticSupportModel, Statics,
+    SupportPolicy, UndampedModal, UndampedMode, Whirl,
+};
 pub use element::{BeamTheory, Disk, PointMass, ShaftElement};
 pub use error::{Error, Result};
 pub use material::{Material, ShearProperty, TemperatureTable};
@@ -20,5 +23,6 @@ pub use model::{
 };
 pub use section::CircularSection;
 pub use support::{
-    CoefficientTable, LinearBearing, MagneticBearing, StaticBehaviour, Support, SupportCoefficients,
+    AxisDynamics, CoefficientTable, LinearBearing, MagneticBearing, StaticBehaviour, Support,
+    SupportCoefficients,
 };

@@ -130,3 +130,50 @@ fn norm_1(a: &GlobalMatrix) -> f64 {
         .map(|j| a.val_of_col(j).iter().map(|v| v.abs()).sum::<f64>())
         .fold(0.0, f64::max)
 }
+
+/// Diagonal similarity balancing of the rows and columns `first..` of a dense square matrix
+/// (Parlett & Reinsch 1969, the scaling step of LAPACK's `gebal`): finds `D = diag(2^k)`
+/// (ones before `first`) so that `D⁻¹ A D` has rows and columns of comparable norm. Returns `D`;
+/// an eigenvector `y` of the scaled matrix is the eigenvector `D y` of `A`.
+pub(crate) fn balance(a: &mut faer::Mat<f64>, first: usize) -> Vec<f64> {
+    let n = a.nrows();
+    let mut d = vec![1.0; n];
+    for _ in 0..100 {
+        let mut converged = true;
+        for i in first..n {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in 0..n {
+                if j != i {
+                    c += a[(j, i)].abs();
+                    r += a[(i, j)].abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
+                continue;
+            }
+            let s = c + r;
+            let mut f = 1.0;
+            let mut cc = c;
+            while cc < r / 2.0 {
+                f *= 2.0;
+                cc *= 4.0;
+            }
+            while cc >= 2.0 * r {
+                f /= 2.0;
+                cc /= 4.0;
+            }
+            if (cc + r) / f < 0.95 * s {
+                converged = false;
+                d[i] *= f;
+                for j in 0..n {
+                    a[(i, j)] /= f;
+                    a[(j, i)] *= f;
+                }
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    d
+}

@@ -5,5 +5,6 @@ mod amb_rotor;
 mod builder;
 mod common;
 mod elements;
+mod modal;
 mod properties;
 mod statics;

@@ -1,6 +1,14 @@
 //! Analyses over a [`Rotor`](crate::Rotor): small structs configured by setters, solved by
 //! `solve()`, returning plain-data results.
 
+pub mod modal;
 pub mod statics;
+mod system;
+pub mod undamped;
 
+pub use modal::{
+    Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, STABILITY_MARGIN, Stability,
+    SupportPolicy, Whirl,
+};
 pub use statics::{ConstraintReaction, NodalLoad, StaticSolution, StaticSupportModel, Statics};
+pub use undamped::{UndampedModal, UndampedMode};

@@ -127,8 +127,8 @@ impl DofSelection {
     }
 
     /// A global vector of `n_dofs` entries with `local` at the selected DOFs and zeros elsewhere.
-    pub fn expand_vector(&self, local: &[f64], n_dofs: usize) -> Vec<f64> {
-        let mut out = vec![0.0; n_dofs];
+    pub fn expand_vector<T: Copy + Default>(&self, local: &[T], n_dofs: usize) -> Vec<T> {
+        let mut out = vec![T::default(); n_dofs];
         for (&g, &v) in self.global.iter().zip(local) {
             out[g] = v;
         }

@@ -27,6 +27,7 @@ pub use linear::{CoefficientTable, LinearBearing};
 pub use magnetic::MagneticBearing;
 
 use crate::Result;
+use nalgebra::{DMatrix, DVector, RowDVector};
 use std::fmt;
 
 /// Stiffness and damping of a support at one frequency, in the (x, y) plane.
@@ -90,6 +91,30 @@ impl StaticBehaviour {
     }
 }
 
+/// Exact linear dynamics of one support axis, for analyses that couple a support's internal
+/// states to the rotor (the exact closed loop of a magnetic bearing, errata E14):
+///
+/// ```text
+/// ż = A z + B u_s,      f = C z + D u_s − K_a u_a
+/// ```
+///
+/// with `u_s` the sensor displacement \[m\] and `f` the force on the rotor \[N\] at the
+/// actuator along the same axis; `K_a` is the diagonal entry of
+/// [`Support::actuator_stiffness`] for the axis, added by the analysis. At `s = jω` the
+/// collocated impedance `K_a − C (sI − A)⁻¹ B − D` equals `K(ω) + jω C(ω)` of
+/// [`Support::coefficients`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct AxisDynamics {
+    /// State matrix A \[1/s\].
+    pub a: DMatrix<f64>,
+    /// Input matrix B (state units per metre per second).
+    pub b: DVector<f64>,
+    /// Output matrix C \[N per state unit\].
+    pub c: RowDVector<f64>,
+    /// Feedthrough D \[N/m\].
+    pub d: f64,
+}
+
 /// A support model: anything that gives 2×2 stiffness and damping at a frequency.
 ///
 /// Implementors must be thread-safe and cheap to share: rotors hold supports as
@@ -112,6 +137,13 @@ pub trait Support: fmt::Debug + Send + Sync {
     /// It is part of [`Support::coefficients`] and of a static stiffness, not added to them.
     fn actuator_stiffness(&self) -> [[f64; 2]; 2] {
         [[0.0; 2]; 2]
+    }
+
+    /// The exact internal dynamics per axis `[x, y]`, if the support has any (each axis driven
+    /// by its own sensor axis). `None` (the default) means the support is fully described by
+    /// [`Support::coefficients`].
+    fn dynamics(&self) -> Option<[AxisDynamics; 2]> {
+        None
     }
 
     /// How the support carries static loads. The default is the stiffness at ω = 0.

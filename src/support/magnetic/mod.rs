@@ -399,6 +399,20 @@ impl Support for MagneticBearing {
         true
     }
 
+    /// The current realization of each axis with force output −k_i·i_c (D = 0); the analysis
+    /// adds −k_x·u_a through [`Support::actuator_stiffness`].
+    fn dynamics(&self) -> Option<[super::AxisDynamics; 2]> {
+        Some(Axis::BOTH.map(|axis| {
+            let r = self.current_realization(axis);
+            super::AxisDynamics {
+                a: nalgebra::DMatrix::from_fn(5, 5, |i, j| r.a[(i, j)]),
+                b: nalgebra::DVector::from_fn(5, |i, _| r.b[i]),
+                c: nalgebra::RowDVector::from_fn(5, |_, j| -self.k_i * r.c[j]),
+                d: 0.0,
+            }
+        }))
+    }
+
     /// diag(k_x, k_x): the negative displacement stiffness acts where the rotor is, at the
     /// actuator, whatever the sensor's position.
     fn actuator_stiffness(&self) -> [[f64; 2]; 2] {

@@ -1,0 +1,438 @@
+//! Modal analysis against closed forms: Euler–Bernoulli and Timoshenko beams, the spinning
+//! Rayleigh beam, a rigid rotor with gyroscopic split, and the AMB closed loop.
+
+use crate::common::{assert_rel, steel};
+use num_complex::Complex64;
+use rotordyn::support::magnetic::Axis;
+use rotordyn::*;
+use std::f64::consts::PI;
+
+/// Distinct values of a sorted list (degenerate x/y pairs of isotropic rotors merged).
+fn distinct(mut v: Vec<f64>, tol: f64) -> Vec<f64> {
+    v.sort_by(f64::total_cmp);
+    v.dedup_by(|a, b| (*a - *b).abs() <= tol * b.abs());
+    v
+}
+
+fn pinned_shaft(l: f64, d: f64, n: usize, theory: BeamTheory) -> Rotor {
+    RotorBuilder::new()
+        .beam_theory(theory)
+        .shaft(ShaftSegment::solid(l, d, &steel()).with_elements(n))
+        .pinned(0)
+        .pinned(n)
+        .build()
+        .unwrap()
+}
+
+fn frequencies(sol: &ModalSolution) -> Vec<f64> {
+    distinct(sol.modes.iter().map(|m| m.damped_frequency).collect(), 1e-7)
+}
+
+#[test]
+fn euler_bernoulli_shaft_converges_to_n_pi_over_l_squared() {
+    let (l, d) = (1.0, 0.05);
+    let s = steel();
+    let c = (s.youngs_modulus * d * d / 16.0 / s.density).sqrt(); // √(EI/ρA)
+    let exact = |n: f64| (n * PI / l).powi(2) * c;
+    let mut previous = [f64::INFINITY; 2];
+    for n in [5, 10, 20, 40] {
+        let rotor = pinned_shaft(l, d, n, BeamTheory::EulerBernoulli);
+        let f = frequencies(&Modal::new(&rotor).modes(8).solve().unwrap());
+        let undamped: Vec<f64> = distinct(
+            UndampedModal::new(&rotor)
+                .solve()
+                .unwrap()
+                .iter()
+                .map(|m| m.natural_frequency)
+                .collect(),
+            1e-9,
+        );
+        for k in 0..2 {
+            // Consistent mass: convergence from above, monotone.
+            let e = exact(k as f64 + 1.0);
+            assert!(
+                f[k] >= e * (1.0 - 1e-9) && f[k] < previous[k],
+                "{n}: {} vs {e}",
+                f[k]
+            );
+            assert_rel(undamped[k], f[k], 1e-8);
+            previous[k] = f[k];
+        }
+    }
+    // 40 elements: within 1e-7 (the error falls as h⁴).
+    assert_rel(previous[0], exact(1.0), 1e-7);
+    assert_rel(previous[1], exact(2.0), 1e-6);
+}
+
+#[test]
+fn timoshenko_shaft_converges_to_the_frequency_equation() {
+    // L/D = 5: shear and rotary inertia lower the frequencies by several per cent.
+    let (l, d) = (0.25, 0.05);
+    let s = steel();
+    let sec = CircularSection::solid(d);
+    let (a, i) = (sec.area(), sec.second_moment());
+    let ei = s.youngs_modulus * i;
+    let kga = sec.shear_coefficient(s.poisson_ratio()) * s.shear_modulus() * a;
+    let (ra, ri) = (s.density * a, s.density * i);
+    // (κGAk² − ρAω²)(EIk² + κGA − ρIω²) − (κGAk)² = 0, lower root in ω².
+    let exact = |n: f64| {
+        let k = n * PI / l;
+        let qa = ra * ri;
+        let qb = -(kga * k * k * ri + ra * ei * k * k + ra * kga);
+        let qc = kga * ei * k.powi(4);
+        ((-qb - (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa)).sqrt()
+    };
+    let error = |n: usize| -> [f64; 2] {
+        let rotor = pinned_shaft(l, d, n, BeamTheory::Timoshenko);
+        let f = frequencies(&Modal::new(&rotor).modes(8).solve().unwrap());
+        [f[0] / exact(1.0) - 1.0, f[1] / exact(2.0) - 1.0]
+    };
+    let (e40, e80) = (error(40), error(80));
+    for k in 0..2 {
+        // From above, at second order in the element length (measured: ratio 4.00).
+        let order = (e40[k] / e80[k]).log2();
+        assert!(
+            e80[k] > 0.0 && (order - 2.0).abs() < 0.05,
+            "mode {k}: order {order}"
+        );
+    }
+    assert!(e80[0] < 5e-6 && e80[1] < 6e-5, "{e80:?}");
+    let eb = (PI / l).powi(2) * (ei / ra).sqrt();
+    assert!(
+        exact(1.0) < 0.97 * eb,
+        "shear and rotary inertia matter here"
+    );
+}
+
+#[test]
+fn spinning_rayleigh_shaft_splits_into_forward_and_backward() {
+    let (l, d) = (0.5, 0.1);
+    let s = steel();
+    let sec = CircularSection::solid(d);
+    let (ra, ri, ei) = (
+        s.density * sec.area(),
+        s.density * sec.second_moment(),
+        s.youngs_modulus * sec.second_moment(),
+    );
+    let k = PI / l;
+    // (ρA + ρIk²) ω² ∓ 2ρIk² Ω ω − EIk⁴ = 0.
+    let (a, b, c) = (ra + ri * k * k, 2.0 * ri * k * k, ei * k.powi(4));
+    let rotor = pinned_shaft(l, d, 40, BeamTheory::Rayleigh);
+    let mut last = (0.0, f64::INFINITY);
+    for speed in [2000.0, 5000.0, 10000.0] {
+        let sol = Modal::new(&rotor).speed(speed).modes(2).solve().unwrap();
+        let forward = (b * speed + (b * b * speed * speed + 4.0 * a * c).sqrt()) / (2.0 * a);
+        let backward = (-b * speed + (b * b * speed * speed + 4.0 * a * c).sqrt()) / (2.0 * a);
+        let (lo, hi) = (&sol.modes[0], &sol.modes[1]);
+        assert_eq!((lo.whirl, hi.whirl), (Whirl::Backward, Whirl::Forward));
+        assert_rel(lo.damped_frequency, backward, 1e-6);
+        assert_rel(hi.damped_frequency, forward, 1e-6);
+        assert!(hi.damped_frequency > last.0 && lo.damped_frequency < last.1);
+        last = (hi.damped_frequency, lo.damped_frequency);
+    }
+}
+
+/// A nearly rigid, light shaft with a central disk on two supports 0.4 m apart.
+fn rigid_rotor<S: Support + 'static>(disk: Disk, support: impl Fn() -> S) -> Rotor {
+    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
+    RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
+        .disk(2, disk)
+        .support(0, support())
+        .support(4, support())
+        .build()
+        .unwrap()
+}
+
+/// Total mass, transverse and polar inertia about the centre of [`rigid_rotor`].
+fn rigid_inertia(rotor: &Rotor, disk: Disk) -> (f64, f64, f64) {
+    let e = &rotor.elements()[0];
+    let (rho, a, i, l) = (
+        e.density,
+        e.section.area(),
+        e.section.second_moment(),
+        rotor.length(),
+    );
+    let m = rotor.total_mass();
+    let jt = disk.diametral_inertia + rho * a * l.powi(3) / 12.0 + rho * i * l;
+    let jp = disk.polar_inertia + 2.0 * rho * i * l;
+    (m, jt, jp)
+}
+
+#[test]
+fn rigid_rotor_bounce_and_gyroscopic_tilt() {
+    // Fails with the printed sign of G_disk (Eq. 9, errata E3): the forward tilt would fall.
+    let k = 1e6;
+    let disk = Disk::new(10.0, 0.1, 0.2);
+    let rotor = rigid_rotor(disk, || LinearBearing::isotropic(k, 0.0).unwrap());
+    let (m, jt, jp) = rigid_inertia(&rotor, disk);
+    let a = 0.2;
+    for speed in [0.0, 300.0, 1000.0, -1000.0] {
+        let sol = Modal::new(&rotor).speed(speed).modes(4).solve().unwrap();
+        let bounce = (2.0 * k / m).sqrt();
+        let w = speed.abs();
+        let root = (jp * jp * w * w + 8.0 * k * a * a * jt).sqrt();
+        let (fw, bw) = ((jp * w + root) / (2.0 * jt), (-jp * w + root) / (2.0 * jt));
+        let f: Vec<f64> = sol.modes.iter().map(|m| m.damped_frequency).collect();
+        assert_rel(f[0], bounce.min(bw), 1e-4);
+        let tilt = |target: f64| {
+            sol.modes
+                .iter()
+                .min_by(|x, y| {
+                    (x.damped_frequency - target)
+                        .abs()
+                        .total_cmp(&(y.damped_frequency - target).abs())
+                })
+                .unwrap()
+        };
+        assert_rel(tilt(fw).damped_frequency, fw, 1e-4);
+        assert_rel(tilt(bw).damped_frequency, bw, 1e-4);
+        if speed != 0.0 {
+            assert_eq!(tilt(fw).whirl, Whirl::Forward, "speed {speed}");
+            assert_eq!(tilt(bw).whirl, Whirl::Backward, "speed {speed}");
+        }
+    }
+}
+
+/// Sum over nodes of the orbit sense Im(X conj(Y)) (positive: counter-clockwise about +z).
+fn orbit_sense(mode: &Mode) -> f64 {
+    mode.shape.chunks(5).map(|n| (n[0] * n[1].conj()).im).sum()
+}
+
+fn bearing(kxx: f64, kxy: f64, kyx: f64, kyy: f64) -> LinearBearing {
+    LinearBearing::constant(SupportCoefficients {
+        stiffness: [[kxx, kxy], [kyx, kyy]],
+        damping: [[300.0, 0.0], [0.0, 100.0]],
+    })
+    .unwrap()
+}
+
+fn two_bearing_rotor(right: LinearBearing) -> Rotor {
+    RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.6, 0.04, &steel()).with_elements(6))
+        .disk(4, Disk::new(8.0, 0.05, 0.1))
+        .support(0, LinearBearing::isotropic(5e6, 200.0).unwrap())
+        .support(6, right)
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn eigenvalues_come_in_conjugate_pairs() {
+    // Cross-coupled bearing: a general real state matrix.
+    let rotor = two_bearing_rotor(bearing(4e6, 1e5, -1e5, 6e6));
+    let sol = Modal::new(&rotor)
+        .speed(700.0)
+        .modes(usize::MAX)
+        .solve()
+        .unwrap();
+    let n_free = rotor.free_lateral_dofs().len();
+    assert_eq!(2 * sol.modes.len() + sol.overdamped.len(), 2 * n_free);
+    assert!(sol.modes.iter().all(|m| m.eigenvalue.im > 0.0));
+}
+
+#[test]
+fn reversed_spin_gives_the_mirror_image() {
+    // Anisotropic but mirror-symmetric supports (no cross-coupling): the system at −Ω is the
+    // mirror image (y → −y) of the one at +Ω.
+    let rotor = two_bearing_rotor(bearing(4e6, 0.0, 0.0, 6e6));
+    let all = |speed| Modal::new(&rotor).speed(speed).modes(8).solve().unwrap();
+    let (plus, minus) = (all(700.0), all(-700.0));
+    for (p, m) in plus.modes.iter().zip(&minus.modes) {
+        assert_rel(p.eigenvalue.re, m.eigenvalue.re, 1e-8);
+        assert_rel(p.damped_frequency, m.damped_frequency, 1e-10);
+        // Same whirl relative to the spin, opposite sense about +z.
+        assert_eq!(p.whirl, m.whirl);
+        if p.whirl != Whirl::Mixed {
+            assert!(orbit_sense(p) * orbit_sense(m) < 0.0);
+        }
+    }
+}
+
+#[test]
+fn mesh_refinement_lowers_low_frequencies_monotonically() {
+    let build = |n: usize| {
+        RotorBuilder::new()
+            .shaft(ShaftSegment::solid(0.8, 0.05, &steel()).with_elements(n))
+            .disk(Location::Position(0.4), Disk::new(15.0, 0.08, 0.16))
+            .support(0, LinearBearing::isotropic(2e7, 0.0).unwrap())
+            .support(n, LinearBearing::isotropic(2e7, 0.0).unwrap())
+            .build()
+            .unwrap()
+    };
+    let mut previous = [f64::INFINITY; 4];
+    for n in [2, 4, 8, 16, 32] {
+        let sol = Modal::new(&build(n))
+            .speed(1500.0)
+            .modes(4)
+            .solve()
+            .unwrap();
+        for (k, m) in sol.modes.iter().enumerate() {
+            assert!(
+                m.damped_frequency < previous[k] * (1.0 + 1e-12),
+                "mode {k}, {n} elements"
+            );
+            previous[k] = m.damped_frequency;
+        }
+    }
+}
+
+/// The rigid rotor on two Table 1 magnetic bearings at 3 A.
+fn amb_rotor(disk: Disk) -> Rotor {
+    rigid_rotor(disk, || MagneticBearing::paper_table1(3.0).unwrap())
+}
+
+#[test]
+fn exact_closed_loop_satisfies_the_characteristic_equation() {
+    // Different proportional gains on x and y keep the roots of the two axes apart.
+    let controller_y = support::magnetic::Controller::paper_table1()
+        .to_builder()
+        .kp(0.8)
+        .build()
+        .unwrap();
+    let amb = || {
+        let table = MagneticBearing::paper_table1(3.0).unwrap();
+        MagneticBearing::with_axis_controllers(
+            *table.actuator(),
+            3.0,
+            *table.controller(Axis::X),
+            controller_y,
+        )
+        .unwrap()
+    };
+    let disk = Disk::new(150.0, 2.0, 4.0);
+    let rotor = rigid_rotor(disk, amb);
+    let (m, jt, _) = rigid_inertia(&rotor, disk);
+    let bearing = amb();
+    let z = |axis, s: Complex64| {
+        bearing.displacement_stiffness()
+            + bearing.current_stiffness() * bearing.controller(axis).transfer(s)
+    };
+    let sol = Modal::new(&rotor).modes(usize::MAX).solve().unwrap();
+    let roots: Vec<Complex64> = sol
+        .modes
+        .iter()
+        .map(|m| m.eigenvalue)
+        .chain(sol.overdamped.iter().map(|&r| Complex64::new(r, 0.0)))
+        .filter(|l| l.norm() < 1e6) // rigid-body and controller roots, not shaft bending
+        .collect();
+    // Bounce m s² + 2 Z(s) = 0 and tilt J s² + 2 a² Z(s) = 0, each with its 7 roots, per axis;
+    // complex roots are listed once per conjugate pair.
+    let count: usize = roots.iter().map(|r| if r.im > 0.0 { 2 } else { 1 }).sum();
+    assert_eq!(count, 28, "{roots:?}");
+    // Each closed-loop eigenvalue makes the dynamic stiffness s² M + K + Σ Z(s) (the bearings'
+    // impedance on their nodes' x or y) singular: an independent frequency-domain check of the
+    // coupled state-space model, including the shaft's flexibility.
+    let free = rotor.free_lateral_dofs();
+    let dense = |a: &GlobalMatrix| free.restrict_matrix(a).unwrap().to_dense();
+    let mm = dense(&rotor.mass_matrix().unwrap());
+    let kk = dense(&rotor.stiffness_matrix().unwrap());
+    let n = free.len();
+    for &s in &roots {
+        let mut d = nalgebra::DMatrix::from_fn(n, n, |i, j| s * s * mm[(i, j)] + kk[(i, j)]);
+        for at in rotor.supports() {
+            for (axis, dof) in [(Axis::X, Dof::X), (Axis::Y, Dof::Y)] {
+                let i = free.local_index(dof.global(at.node)).unwrap();
+                d[(i, i)] += z(axis, s);
+            }
+        }
+        let scale: Vec<f64> = (0..n).map(|i| 1.0 / d[(i, i)].norm().sqrt()).collect();
+        let d = nalgebra::DMatrix::from_fn(n, n, |i, j| d[(i, j)] * scale[i] * scale[j]);
+        let sv = d.singular_values();
+        let r = sv.min() / sv.max();
+        assert!(r < 1e-9, "root {s}: smallest relative singular value {r:e}");
+    }
+    // The rigid-body equations m s² + 2 Z(s) = 0 and J s² + 2 a² Z(s) = 0 hold too, up to the
+    // shaft's small flexibility.
+    let a2 = 0.2f64 * 0.2;
+    for s in roots.iter().filter(|s| s.norm() < 1e3) {
+        let rigid = [Axis::X, Axis::Y]
+            .into_iter()
+            .flat_map(|axis| {
+                [(m, 1.0), (jt, a2)].map(|(inertia, arm)| {
+                    let (i, sup) = (inertia * s * s, 2.0 * arm * z(axis, *s));
+                    (i + sup).norm() / (i.norm() + sup.norm())
+                })
+            })
+            .fold(f64::INFINITY, f64::min);
+        assert!(rigid < 1e-3, "root {s}: rigid-body residual {rigid:e}");
+    }
+}
+
+#[test]
+fn exact_policy_catches_what_frozen_coefficients_hide() {
+    // A light rotor: at the running speed the frozen K_amb, C_amb > 0 say stable, but the
+    // closed loop with its delays is unstable (errata E14).
+    let rotor = amb_rotor(Disk::new(2.0, 0.02, 0.04));
+    let frozen = Modal::new(&rotor)
+        .speed(838.0)
+        .policy(SupportPolicy::RunningSpeed)
+        .solve()
+        .unwrap();
+    let exact = Modal::new(&rotor).speed(838.0).solve().unwrap();
+    assert!(frozen.stability.stable);
+    assert!(!exact.stability.stable && exact.stability.max_real_part > 100.0);
+    // A heavy rotor is stable on the same bearings: its bounce and tilt modes stay below the
+    // band above 5357 rad/s where the loop's damping is negative.
+    let heavy = amb_rotor(Disk::new(150.0, 2.0, 4.0));
+    let heavy = Modal::new(&heavy).speed(838.0).solve().unwrap();
+    assert!(heavy.stability.stable, "{:?}", heavy.stability);
+    let worst = &exact.modes[exact.stability.least_damped.unwrap()];
+    assert!(
+        worst.damping_ratio < 0.0 && worst.damped_frequency > 5357.0,
+        "{worst:?}"
+    );
+}
+
+#[test]
+fn mode_frequency_policy_matches_each_mode_to_its_own_frequency() {
+    // A tabulated bearing whose stiffness rises with frequency.
+    let table = CoefficientTable::new(
+        vec![0.0, 1e4],
+        vec![
+            SupportCoefficients::isotropic(1e6, 50.0),
+            SupportCoefficients::isotropic(1e8, 50.0),
+        ],
+    )
+    .unwrap();
+    let rotor = RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.6, 0.04, &steel()).with_elements(6))
+        .disk(3, Disk::new(8.0, 0.05, 0.1))
+        .support(0, LinearBearing::tabulated(table.clone()))
+        .support(6, LinearBearing::tabulated(table))
+        .build()
+        .unwrap();
+    let sol = Modal::new(&rotor)
+        .speed(300.0)
+        .modes(4)
+        .policy(SupportPolicy::ModeFrequency)
+        .solve()
+        .unwrap();
+    for m in &sol.modes {
+        let f = m.support_frequency.unwrap();
+        assert_rel(f, m.damped_frequency, 1e-7);
+    }
+    // Each differs from the running-speed evaluation.
+    let frozen = Modal::new(&rotor)
+        .speed(300.0)
+        .modes(4)
+        .policy(SupportPolicy::RunningSpeed)
+        .solve()
+        .unwrap();
+    assert!(sol.modes[0].damped_frequency > 1.01 * frozen.modes[0].damped_frequency);
+}
+
+#[test]
+fn frozen_magnetic_bearing_at_zero_speed_is_an_error() {
+    let rotor = amb_rotor(Disk::new(10.0, 0.1, 0.2));
+    let err = Modal::new(&rotor)
+        .policy(SupportPolicy::RunningSpeed)
+        .solve()
+        .unwrap_err();
+    assert!(
+        matches!(err, Error::InvalidParameter { ref field, .. } if field.contains("omega")),
+        "{err}"
+    );
+    assert!(Modal::new(&rotor).speed(f64::NAN).solve().is_err());
+    assert!(Modal::new(&rotor).modes(0).solve().is_err());
+}
