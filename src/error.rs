@@ -103,6 +103,27 @@ pub enum Error {
         /// The underlying reason.
         reason: String,
     },
+    /// A model file (TOML, feature `serde`) that is not a valid model: a syntax error, an
+    /// unknown key, a value of the wrong type, or a value the model rejects.
+    #[error("model file line {line}, column {column}: {message}")]
+    ModelFile {
+        /// Line of the offending text, from 1; 0 only if the error has no place in a text
+        /// (a model that cannot be written as TOML).
+        line: usize,
+        /// Column of the offending text, from 1, in characters; 0 as for `line`.
+        column: usize,
+        /// What is wrong, naming the entry, e.g. `"shaft[2]: invalid shaft segment 2: length
+        /// = -0.1: must be finite and > 0"` (entry indices from 0).
+        message: String,
+    },
+    /// A file that cannot be read.
+    #[error("cannot read {path}: {message}")]
+    Io {
+        /// The path as given.
+        path: String,
+        /// The operating system's error message.
+        message: String,
+    },
 }
 
 /// Result alias with [`Error`].

@@ -8,6 +8,8 @@ mod interp;
 mod linalg;
 pub mod material;
 pub mod model;
+#[cfg(feature = "serde")]
+pub mod model_file;
 pub mod section;
 pub mod support;
 
@@ -21,6 +23,8 @@ pub use material::{Material, ShearProperty, TemperatureTable};
 pub use model::{
     Dof, DofSelection, GlobalMatrix, Location, Rotor, RotorBuilder, STANDARD_GRAVITY, ShaftSegment,
 };
+#[cfg(feature = "serde")]
+pub use model_file::ModelFile;
 pub use section::CircularSection;
 pub use support::{
     AxisDynamics, CoefficientTable, LinearBearing, MagneticBearing, StaticBehaviour, Support,

@@ -6,5 +6,7 @@ mod builder;
 mod common;
 mod elements;
 mod modal;
+#[cfg(feature = "serde")]
+mod model_file;
 mod properties;
 mod statics;

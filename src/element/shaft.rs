@@ -28,7 +28,15 @@ const YZ_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
 const AXIAL: [usize; 2] = [2, 7];
 
 /// Which effects the beam model includes.
+///
+/// With the feature `serde` it is written in snake case: `"timoshenko"`, `"rayleigh"`,
+/// `"euler_bernoulli"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum BeamTheory {
     /// Shear deformation, rotary inertia and gyroscopic coupling (the paper's element).
     #[default]

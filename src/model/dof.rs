@@ -15,7 +15,14 @@ use faer::sparse::{SparseColMat, Triplet};
 pub const DOF_PER_NODE: usize = 5;
 
 /// One of the five DOFs of a node.
+///
+/// With the feature `serde` it is written as its [`name`](Dof::name) (`"x"`, …, `"theta_y"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum Dof {
     /// Lateral translation x \[m\].
     X = 0,

@@ -1,0 +1,1007 @@
+//! Model files (feature `serde`): the shipped files load, build and mean what they say; the
+//! paper file is the paper rotor; files round-trip; every error names its line.
+
+use crate::common::assert_rel;
+use proptest::prelude::*;
+use rotordyn::model_file::{DiskEntry, MAX_ELEMENTS, MaterialEntry, ShaftEntry};
+use rotordyn::*;
+use std::path::PathBuf;
+
+fn models_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("examples/models")
+}
+
+fn model(name: &str) -> ModelFile {
+    ModelFile::from_path(models_dir().join(name)).unwrap()
+}
+
+fn shipped_files() -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(models_dir())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    files
+}
+
+#[track_caller]
+fn assert_same_matrix(a: &GlobalMatrix, b: &GlobalMatrix) {
+    let (a, b) = (a.to_dense(), b.to_dense());
+    assert_eq!((a.nrows(), a.ncols()), (b.nrows(), b.ncols()));
+    for j in 0..a.ncols() {
+        for i in 0..a.nrows() {
+            assert_eq!(a[(i, j)], b[(i, j)], "entry ({i}, {j})");
+        }
+    }
+}
+
+/// Asserts that two rotors have the same node positions and exactly the same matrices.
+#[track_caller]
+fn assert_same_rotor(a: &Rotor, b: &Rotor, omega: f64) {
+    assert_eq!(a.node_positions(), b.node_positions());
+    assert_eq!(a.constraints(), b.constraints());
+    assert_eq!(a.supports().len(), b.supports().len());
+    assert_same_matrix(&a.mass_matrix().unwrap(), &b.mass_matrix().unwrap());
+    assert_same_matrix(
+        &a.stiffness_matrix().unwrap(),
+        &b.stiffness_matrix().unwrap(),
+    );
+    assert_same_matrix(
+        &a.gyroscopic_matrix().unwrap(),
+        &b.gyroscopic_matrix().unwrap(),
+    );
+    let (ka, ca) = a.support_matrices(omega).unwrap();
+    let (kb, cb) = b.support_matrices(omega).unwrap();
+    assert_same_matrix(&ka, &kb);
+    assert_same_matrix(&ca, &cb);
+    assert_eq!(a.gravity_load(), b.gravity_load());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The shipped files
+
+#[test]
+fn every_shipped_file_loads_builds_and_solves_statics() {
+    let files = shipped_files();
+    assert!(files.len() >= 4, "{files:?}");
+    for path in files {
+        let file = ModelFile::from_path(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+        let rotor = file.build().unwrap();
+        assert!(
+            file.name.is_some() && file.description.is_some(),
+            "{path:?}"
+        );
+        assert_eq!(
+            file.to_builder().unwrap().build().unwrap().n_nodes(),
+            rotor.n_nodes()
+        );
+        let statics = Statics::new(&rotor).solve().unwrap();
+        assert!(
+            statics
+                .displacements
+                .iter()
+                .flatten()
+                .all(|v| v.is_finite())
+        );
+    }
+}
+
+/// The paper rotor per shared notes paper-rotor.md, in code.
+fn paper_rotor_in_code() -> Rotor {
+    let steel = Material::new("steel", 7850.0, 200e9, ShearProperty::PoissonRatio(0.3));
+    let segments = [
+        (0.015, 0.020, 1),
+        (0.008, 0.025, 1),
+        (0.060, 0.035, 4),
+        (0.070, 0.035, 5),
+        (0.020, 0.030, 2),
+        (0.027, 0.050, 2),
+    ];
+    let amb = || {
+        let actuator = support::magnetic::Actuator::builder()
+            .permeability(1.3e-6)
+            .pole_area(2.6e-4)
+            .turns(160.0)
+            .half_pole_angle_deg(22.5)
+            .air_gap(3e-4)
+            .build()
+            .unwrap();
+        let controller = support::magnetic::Controller::builder()
+            .sensor_gain(1.6e4)
+            .amplifier_gain(1.0)
+            .controller_gain(4.0)
+            .kp(0.6)
+            .kic(30.0)
+            .kd(2e-3)
+            .derivative_filter_time_constant(1e-4)
+            .amplifier_time_constant(1e-4)
+            .delay_time(1e-4)
+            .delay_coefficient(0.25)
+            .build()
+            .unwrap();
+        MagneticBearing::new(actuator, 3.0, controller).unwrap()
+    };
+    assert_eq!(amb(), MagneticBearing::paper_table1(3.0).unwrap());
+    segments
+        .iter()
+        .fold(RotorBuilder::new(), |b, &(l, d, n)| {
+            b.shaft(ShaftSegment::solid(l, d, &steel).with_elements(n))
+        })
+        .disk(7, Disk::new(4.8, 1.25e-2, 2.5e-2))
+        .support(4, amb())
+        .support(9, amb())
+        .gravity([0.0, -10.0, 0.0])
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn paper_file_is_exactly_the_paper_rotor_built_in_code() {
+    let file = model("paper_rotor.toml");
+    let rotor = file.build().unwrap();
+    assert_eq!(rotor.n_nodes(), 16);
+    assert_eq!(rotor.elements().len(), 15);
+    let z_mm: Vec<f64> = rotor.node_positions().iter().map(|z| z * 1e3).collect();
+    let expected = [
+        0.0, 15.0, 23.0, 38.0, 53.0, 68.0, 83.0, 97.0, 111.0, 125.0, 139.0, 153.0, 163.0, 173.0,
+        186.5, 200.0,
+    ];
+    for (z, e) in z_mm.iter().zip(expected) {
+        assert!((z - e).abs() < 1e-9, "{z_mm:?}");
+    }
+    assert_eq!(rotor.disks()[0].node, 7);
+    let nodes: Vec<usize> = rotor.supports().iter().map(|s| s.node).collect();
+    assert_eq!(nodes, [4, 9]);
+    assert_eq!(rotor.gravity(), [0.0, -10.0, 0.0]);
+    assert_same_rotor(&rotor, &paper_rotor_in_code(), 838.0);
+    // The bearing coefficients of Table 1 at 3 A (shared notes: 1.434e7 N/m, 3.007e4 N s/m).
+    let c = rotor.supports()[0].support.coefficients(838.0).unwrap();
+    assert_rel(c.stiffness[0][0], 1.434e7, 5e-4);
+    assert_rel(c.damping[1][1], 3.007e4, 5e-4);
+}
+
+#[test]
+fn simply_supported_shaft_has_the_euler_bernoulli_frequencies_and_sag() {
+    use nalgebra::{DMatrix, SymmetricEigen};
+    let rotor = model("simply_supported_shaft.toml").build().unwrap();
+    let (e, rho, d, l): (f64, f64, f64, f64) = (200e9, 7850.0, 0.05, 1.0);
+    let (area, inertia) = (
+        std::f64::consts::PI * d * d / 4.0,
+        std::f64::consts::PI * d.powi(4) / 64.0,
+    );
+    let free = rotor.free_lateral_dofs();
+    let dense = |m: GlobalMatrix| {
+        let m = free.restrict_matrix(&m).unwrap().to_dense();
+        DMatrix::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)])
+    };
+    let (m, k) = (
+        dense(rotor.mass_matrix().unwrap()),
+        dense(rotor.stiffness_matrix().unwrap()),
+    );
+    // K v = λ M v as the symmetric L⁻¹ K L⁻ᵀ, M = L Lᵀ.
+    let chol = m.cholesky().unwrap();
+    let l_inv = chol.l().try_inverse().unwrap();
+    let a = &l_inv * k * l_inv.transpose();
+    let mut omegas: Vec<f64> = SymmetricEigen::new((&a + a.transpose()) / 2.0)
+        .eigenvalues
+        .iter()
+        .map(|lambda| lambda.sqrt())
+        .collect();
+    omegas.sort_by(f64::total_cmp);
+    let w1 = (std::f64::consts::PI / l).powi(2) * (e * inertia / (rho * area)).sqrt();
+    assert_rel(w1, 622.7158613, 1e-9);
+    for (n, pair) in omegas.chunks(2).take(3).enumerate() {
+        let exact = w1 * ((n + 1) as f64).powi(2);
+        // The error of cubic elements grows as (n h / L)^4.
+        let tol = [1e-6, 1e-5, 1e-4][n];
+        assert_rel(pair[0], exact, tol);
+        assert_rel(pair[1], exact, tol);
+    }
+    // Self-weight sag 5 q L⁴ / (384 E I) at mid-span, exact at the nodes.
+    let sol = Statics::new(&rotor).solve().unwrap();
+    let q = rho * area * STANDARD_GRAVITY;
+    assert_rel(
+        -sol.displacements[10][1],
+        5.0 * q * l.powi(4) / (384.0 * e * inertia),
+        1e-9,
+    );
+}
+
+#[test]
+fn jeffcott_rotor_sags_as_its_closed_form() {
+    let rotor = model("jeffcott_rotor.toml").build().unwrap();
+    let (e, rho, d, l, m, kb): (f64, f64, f64, f64, f64, f64) =
+        (200e9, 7850.0, 0.02, 0.5, 6.0, 2e6);
+    let area = std::f64::consts::PI * d * d / 4.0;
+    let ei = e * std::f64::consts::PI * d.powi(4) / 64.0;
+    let g = STANDARD_GRAVITY;
+    let q = rho * area * g;
+    let ks = 48.0 * ei / l.powi(3);
+    assert_rel(ks, 6.0319e5, 1e-4);
+    let sag = m * g / ks + 5.0 * q * l.powi(4) / (384.0 * ei) + (m * g + q * l) / (2.0 * kb);
+    assert_eq!(rotor.disks()[0].node, 5);
+    let sol = Statics::new(&rotor).solve().unwrap();
+    assert_rel(-sol.displacements[5][1], sag, 1e-9);
+    let carried: f64 = sol.support_forces.iter().map(|f| f[1]).sum();
+    assert_rel(carried, m * g + q * l, 1e-9);
+}
+
+#[test]
+fn overhung_rotor_uses_every_section() {
+    let file = model("overhung_rotor.toml");
+    let rotor = file.build().unwrap();
+    assert_eq!(rotor.n_nodes(), 12);
+    assert_eq!(rotor.point_masses()[0].node, 0);
+    assert_eq!(rotor.disks()[0].node, 11);
+    assert_eq!(rotor.constraints(), &[(2, Dof::Z)]);
+    let (bearing, amb) = (&rotor.supports()[0], &rotor.supports()[1]);
+    assert_eq!((bearing.node, bearing.sensor_node), (2, 2));
+    assert_eq!((amb.node, amb.sensor_node), (8, 9));
+    assert!(bearing.support.is_frequency_dependent());
+    // Tabulated and interpolated; a plain number holds at every frequency.
+    let c = bearing.support.coefficients(250.0).unwrap();
+    assert_rel(c.stiffness[0][0], 2.1e7, 1e-12);
+    assert_rel(c.stiffness[1][1], 1.55e7, 1e-12);
+    assert_eq!(c.stiffness[0][1], 1.0e6);
+    assert_eq!(c.stiffness[1][0], -1.0e6);
+    assert_eq!(c.damping, [[300.0, 0.0], [0.0, 300.0]]);
+    // Different controllers per axis.
+    let c = amb.support.coefficients(500.0).unwrap();
+    assert!(c.stiffness[1][1] > c.stiffness[0][0]);
+    let segment = &rotor.segments()[0];
+    assert_eq!(segment.material.shear, ShearProperty::ShearModulus(44e9));
+    assert_eq!(segment.section.inner_diameter, 0.02);
+    let steel = &rotor.segments()[1].material;
+    assert_eq!(steel.thermal_expansion, Some(1.2e-5));
+    assert_rel(
+        steel.youngs_modulus_table.as_ref().unwrap().at(110.0),
+        193e9,
+        1e-12,
+    );
+    assert_rel(
+        steel.thermal_expansion_table.as_ref().unwrap().at(300.0),
+        1.35e-5,
+        1e-12,
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Round trip
+
+#[test]
+fn every_shipped_file_round_trips() {
+    for path in shipped_files() {
+        let file = ModelFile::from_path(&path).unwrap();
+        let text = file.to_toml_string().unwrap();
+        let again = ModelFile::from_toml_str(&text).unwrap_or_else(|e| panic!("{text}\n{e}"));
+        assert_eq!(again, file, "{path:?}\n{text}");
+        assert_same_rotor(&again.build().unwrap(), &file.build().unwrap(), 838.0);
+    }
+}
+
+#[test]
+fn a_model_made_in_code_round_trips() {
+    let mut file = ModelFile::default();
+    file.material.push(MaterialEntry {
+        name: "steel".into(),
+        density: 7850.0,
+        youngs_modulus: 200e9,
+        poisson_ratio: Some(0.3),
+        ..MaterialEntry::default()
+    });
+    file.shaft.push(ShaftEntry {
+        length: 0.4,
+        outer_diameter: 0.03,
+        material: "steel".into(),
+        elements: 4,
+        ..ShaftEntry::default()
+    });
+    file.disk.push(DiskEntry {
+        position: Some(0.2),
+        mass: 2.0,
+        diametral_inertia: 1e-3,
+        polar_inertia: 2e-3,
+        ..DiskEntry::default()
+    });
+    file.beam_theory = Some(BeamTheory::Rayleigh);
+    let text = file.to_toml_string().unwrap();
+    assert!(text.contains("beam_theory = \"rayleigh\""), "{text}");
+    assert_eq!(ModelFile::from_toml_str(&text).unwrap(), file);
+    assert_eq!(file.build().unwrap().disks()[0].node, 2);
+}
+
+#[test]
+fn defaults_are_the_builders() {
+    let file = ModelFile::from_toml_str(&format!("{STEEL}\n{SHAFT}")).unwrap();
+    let rotor = file.build().unwrap();
+    assert_eq!(rotor.gravity(), [0.0, -STANDARD_GRAVITY, 0.0]);
+    assert_eq!(rotor.elements()[0].theory, BeamTheory::Timoshenko);
+    assert_eq!(rotor.segments()[0].elements, 1);
+    assert_eq!(rotor.segments()[0].section.inner_diameter, 0.0);
+}
+
+#[test]
+fn dofs_and_beam_theories_are_spelled_as_their_rust_names() {
+    for dof in Dof::ALL {
+        let text = format!(
+            "{STEEL}\n{SHAFT}\n[[constraint]]\nnode = 0\ndofs = [\"{}\"]\n",
+            dof.name()
+        );
+        let rotor = ModelFile::from_toml_str(&text).unwrap().build().unwrap();
+        assert_eq!(rotor.constraints(), &[(0, dof)]);
+    }
+    for (name, theory) in [
+        ("timoshenko", BeamTheory::Timoshenko),
+        ("rayleigh", BeamTheory::Rayleigh),
+        ("euler_bernoulli", BeamTheory::EulerBernoulli),
+    ] {
+        let text = format!("beam_theory = \"{name}\"\n{STEEL}\n{SHAFT}");
+        let rotor = ModelFile::from_toml_str(&text).unwrap().build().unwrap();
+        assert_eq!(rotor.elements()[0].theory, theory);
+    }
+    let text = format!("{STEEL}\n{SHAFT}\n[[constraint]]\nnode = 1\nkind = \"clamped\"\n");
+    let rotor = ModelFile::from_toml_str(&text).unwrap().build().unwrap();
+    let clamped: Vec<Dof> = rotor.constraints().iter().map(|c| c.1).collect();
+    assert_eq!(clamped, Dof::LATERAL);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Errors and their positions
+
+const STEEL: &str = r#"
+[[material]]
+name = "steel"
+density = 7850.0
+youngs_modulus = 200e9
+poisson_ratio = 0.3
+"#;
+
+const SHAFT: &str = r#"
+[[shaft]]
+length = 0.5
+outer_diameter = 0.05
+material = "steel"
+"#;
+
+/// A valid model of three segments (nodes 0..=4) on two magnetic bearings.
+const VALID: &str = r#"name = "test rotor"
+
+[[material]]
+name = "steel"
+density = 7850.0
+youngs_modulus = 200e9
+poisson_ratio = 0.3
+
+[[shaft]]
+length = 0.1
+outer_diameter = 0.03
+material = "steel"
+
+[[shaft]]
+length = 0.2
+outer_diameter = 0.04
+material = "steel"
+elements = 2
+
+[[shaft]]
+length = 0.1
+outer_diameter = 0.03
+material = "steel"
+
+[[disk]]
+node = 2
+mass = 3.0
+diametral_inertia = 1e-2
+polar_inertia = 2e-2
+
+[[magnetic_bearing]]
+node = 1
+bias_current = 3.0
+
+[magnetic_bearing.actuator]
+pole_area = 2.6e-4
+turns = 160
+air_gap = 3e-4
+
+[magnetic_bearing.controller]
+sensor_gain = 1.6e4
+controller_gain = 4.0
+kp = 0.6
+kic = 30.0
+kd = 2e-3
+
+[[magnetic_bearing]]
+node = 3
+bias_current = 3.0
+
+[magnetic_bearing.actuator]
+pole_area = 2.6e-4
+turns = 160
+air_gap = 3e-4
+
+[magnetic_bearing.controller]
+sensor_gain = 1.6e4
+controller_gain = 4.0
+kp = 0.6
+kic = 30.0
+kd = 2e-3
+"#;
+
+/// The `n`-th occurrence (from 0) of `old` in `text` replaced by `new`.
+fn replace_nth(text: &str, old: &str, new: &str, n: usize) -> String {
+    let (start, _) = text
+        .match_indices(old)
+        .nth(n)
+        .unwrap_or_else(|| panic!("no occurrence {n} of {old:?}"));
+    format!("{}{new}{}", &text[..start], &text[start + old.len()..])
+}
+
+/// 1-based line of the `n`-th occurrence (from 0) of `needle` in `text`.
+fn line_of(text: &str, needle: &str, n: usize) -> usize {
+    let (start, _) = text
+        .match_indices(needle)
+        .nth(n)
+        .unwrap_or_else(|| panic!("no occurrence {n} of {needle:?}"));
+    text[..start].matches('\n').count() + 1
+}
+
+/// The position and message of the model file error of `text`.
+#[track_caller]
+fn error_of(text: &str) -> (usize, usize, String) {
+    match ModelFile::from_toml_str(text) {
+        Err(Error::ModelFile {
+            line,
+            column,
+            message,
+        }) => (line, column, message),
+        other => panic!("expected a model file error, got {other:?} for\n{text}"),
+    }
+}
+
+/// Asserts that `text` fails at the line of the `n`-th `needle` with a message containing
+/// `what`.
+#[track_caller]
+fn assert_error_at(text: &str, needle: &str, n: usize, what: &str) {
+    let (line, _, message) = error_of(text);
+    assert_eq!(line, line_of(text, needle, n), "{message}\n{text}");
+    assert!(message.contains(what), "{message:?} lacks {what:?}");
+}
+
+#[test]
+fn the_valid_test_model_builds() {
+    let rotor = ModelFile::from_toml_str(VALID).unwrap().build().unwrap();
+    assert_eq!(rotor.n_nodes(), 5);
+}
+
+#[test]
+fn syntax_errors_have_their_position() {
+    let text = replace_nth(VALID, "kp = 0.6", "kp = = 0.6", 1);
+    assert_error_at(&text, "kp = = 0.6", 0, "");
+    let (line, _, message) = error_of("a = 1\nb = \"unterminated\n");
+    assert_eq!(line, 2, "{message}");
+}
+
+#[test]
+fn unknown_keys_are_errors_at_the_key() {
+    let cases = [
+        (
+            "name = \"test rotor\"",
+            "name = \"test rotor\"\ncolour = 1",
+            "colour",
+        ),
+        ("elements = 2", "elements = 2\nelement = 2", "element ="),
+        ("air_gap = 3e-4", "air_gap = 3e-4\ngap = 1", "gap = 1"),
+        ("kd = 2e-3", "kd = 2e-3\nki = 1", "ki = 1"),
+        (
+            "mass = 3.0",
+            "mass = 3.0\neccentricity = 5e-5",
+            "eccentricity",
+        ),
+    ];
+    for (old, new, needle) in cases {
+        let text = replace_nth(VALID, old, new, 0);
+        let (line, column, message) = error_of(&text);
+        assert_eq!(line, line_of(&text, needle, 0), "{message}");
+        assert_eq!(column, 1);
+        assert!(message.contains("unknown field"), "{message}");
+    }
+    // An unknown section.
+    let text = format!("{VALID}\n[[unbalance]]\nnode = 2\n");
+    assert_error_at(&text, "[[unbalance]]", 0, "unknown field `unbalance`");
+}
+
+#[test]
+fn wrong_types_are_errors_at_the_value() {
+    let cases = [
+        ("length = 0.2", "length = \"0.2\"", "expected f64"),
+        ("elements = 2", "elements = 2.5", "usize"),
+        ("node = 2", "node = -2", "usize"),
+        ("name = \"steel\"", "name = 7", "string"),
+        ("turns = 160", "turns = [160]", "f64"),
+    ];
+    for (old, new, what) in cases {
+        let text = replace_nth(VALID, old, new, 0);
+        assert_error_at(&text, new, 0, what);
+    }
+    let text = format!("gravity = [0.0, -9.8]\n{VALID}");
+    assert_error_at(&text, "gravity", 0, "length 3");
+    let text = format!("beam_theory = \"bernoulli\"\n{VALID}");
+    assert_error_at(&text, "beam_theory", 0, "unknown variant");
+    let text = format!("{VALID}\n[[constraint]]\nnode = 0\ndofs = [\"w\"]\n");
+    assert_error_at(&text, "[\"w\"]", 0, "unknown variant");
+}
+
+#[test]
+fn missing_keys_are_errors_at_the_entry() {
+    let text = replace_nth(VALID, "outer_diameter = 0.04\n", "", 0);
+    assert_error_at(&text, "[[shaft]]", 1, "missing field `outer_diameter`");
+    let text = replace_nth(VALID, "bias_current = 3.0\n", "", 1);
+    assert_error_at(
+        &text,
+        "[[magnetic_bearing]]",
+        1,
+        "missing field `bias_current`",
+    );
+}
+
+#[test]
+fn poisson_ratio_and_shear_modulus_are_exclusive() {
+    let both = replace_nth(
+        VALID,
+        "poisson_ratio = 0.3",
+        "poisson_ratio = 0.3\nshear_modulus = 8e10",
+        0,
+    );
+    assert_error_at(
+        &both,
+        "shear_modulus",
+        0,
+        "material[0].shear_modulus: give `poisson_ratio` or `shear_modulus`, not both",
+    );
+    let neither = replace_nth(VALID, "poisson_ratio = 0.3\n", "", 0);
+    assert_error_at(
+        &neither,
+        "[[material]]",
+        0,
+        "material[0]: needs `poisson_ratio` or `shear_modulus`",
+    );
+}
+
+#[test]
+fn node_and_position_are_exclusive() {
+    let both = replace_nth(VALID, "node = 2", "node = 2\nposition = 0.2", 0);
+    assert_error_at(
+        &both,
+        "position = 0.2",
+        0,
+        "disk[0].position: give `node` or `position`, not both",
+    );
+    let neither = replace_nth(VALID, "node = 3\n", "", 0);
+    assert_error_at(
+        &neither,
+        "[[magnetic_bearing]]",
+        1,
+        "magnetic_bearing[1]: needs `node` or `position`",
+    );
+}
+
+#[test]
+fn unknown_and_duplicate_materials_are_errors() {
+    let text = replace_nth(VALID, "material = \"steel\"", "material = \"stel\"", 1);
+    assert_error_at(
+        &text,
+        "\"stel\"",
+        0,
+        "shaft[1].material: unknown material \"stel\"; the file defines \"steel\"",
+    );
+    let text = VALID.replacen("[[shaft]]", &format!("{STEEL}\n[[shaft]]"), 1);
+    assert_error_at(
+        &text,
+        "name = \"steel\"",
+        1,
+        "material[1].name: material \"steel\" is already defined by material[0]",
+    );
+}
+
+#[test]
+fn negative_length_of_the_third_segment_is_at_its_line() {
+    let text = replace_nth(VALID, "length = 0.1", "length = -0.1", 1);
+    let (line, column, message) = error_of(&text);
+    assert_eq!(line, line_of(&text, "length = -0.1", 0));
+    assert_eq!(column, 10);
+    assert_eq!(
+        message,
+        "shaft[2]: invalid shaft segment 2: length = -0.1: must be finite and > 0"
+    );
+}
+
+#[test]
+fn invalid_values_are_at_their_key_or_entry() {
+    let cases: &[(&str, &str, usize, &str, &str)] = &[
+        // (old, new, occurrence, needle of the line, part of the message)
+        (
+            "elements = 2",
+            "elements = 0",
+            0,
+            "elements = 0",
+            "shaft[1]: invalid shaft segment 1: elements",
+        ),
+        (
+            "outer_diameter = 0.04",
+            "outer_diameter = 0.04\ninner_diameter = 0.04",
+            0,
+            "inner_diameter",
+            "shaft[1]: shaft segment 1: inner diameter",
+        ),
+        (
+            "outer_diameter = 0.03",
+            "outer_diameter = nan",
+            1,
+            "nan",
+            "shaft[2]: invalid shaft segment 2: outer_diameter",
+        ),
+        (
+            "density = 7850.0",
+            "density = -7850.0",
+            0,
+            "density",
+            "material[0]: invalid material \"steel\": density",
+        ),
+        (
+            "poisson_ratio = 0.3",
+            "poisson_ratio = 0.5",
+            0,
+            "poisson_ratio",
+            "poisson_ratio = 0.5: must lie in (-1, 0.5)",
+        ),
+        (
+            "mass = 3.0",
+            "mass = 0.0",
+            0,
+            "mass = 0.0",
+            "disk[0]: invalid disk 0: mass",
+        ),
+        (
+            "node = 2",
+            "node = 99",
+            0,
+            "node = 99",
+            "disk[0]: disk 0: node 99 is out of range",
+        ),
+        (
+            "node = 2",
+            "position = 0.15",
+            0,
+            "position = 0.15",
+            "disk[0]: disk 0: z = 0.15 m is not a node",
+        ),
+        (
+            "node = 3",
+            "node = 3\nsensor_node = 5",
+            0,
+            "sensor_node",
+            "magnetic_bearing[1]: support 1 sensor: node 5 is out of range",
+        ),
+    ];
+    for &(old, new, n, needle, what) in cases {
+        let text = replace_nth(VALID, old, new, n);
+        assert_error_at(&text, needle, 0, what);
+    }
+    let text = format!("gravity = [0.0, nan, 0.0]\n{VALID}");
+    assert_error_at(&text, "gravity", 0, "gravity: invalid gravity[1] = NaN");
+}
+
+#[test]
+fn bad_magnetic_bearing_parameters_are_at_their_key() {
+    let cases: &[(&str, &str, usize, &str, &str)] = &[
+        (
+            "kp = 0.6",
+            "kp = -0.6",
+            1,
+            "kp = -0.6",
+            "magnetic_bearing[1].controller: invalid magnetic bearing: kp = -0.6",
+        ),
+        (
+            "air_gap = 3e-4",
+            "air_gap = 0.0",
+            0,
+            "air_gap = 0.0",
+            "magnetic_bearing[0].actuator: invalid magnetic bearing: air_gap",
+        ),
+        (
+            "bias_current = 3.0",
+            "bias_current = -3.0",
+            1,
+            "bias_current = -3.0",
+            "magnetic_bearing[1]: invalid magnetic bearing: bias_current",
+        ),
+        (
+            "turns = 160",
+            "turns = 160\npermeability = 0",
+            0,
+            "permeability",
+            "magnetic_bearing[0].actuator: invalid magnetic bearing: permeability",
+        ),
+        (
+            "turns = 160",
+            "turns = 160\nhalf_pole_angle_deg = 95",
+            0,
+            "half_pole_angle_deg",
+            "half_pole_angle",
+        ),
+        (
+            "turns = 160",
+            "turns = 160\nhalf_pole_angle = 2.0",
+            0,
+            "half_pole_angle",
+            "half_pole_angle = 2",
+        ),
+        (
+            "turns = 160",
+            "turns = 160\nhalf_pole_angle = 0.4\nhalf_pole_angle_deg = 22.5",
+            0,
+            "half_pole_angle_deg",
+            "not both",
+        ),
+        (
+            "kd = 2e-3",
+            "kd = 2e-3\ndelay_time = 0",
+            0,
+            "delay_time",
+            "magnetic_bearing[0].controller: invalid magnetic bearing: delay_time",
+        ),
+    ];
+    for &(old, new, n, needle, what) in cases {
+        let text = replace_nth(VALID, old, new, n);
+        assert_error_at(&text, needle, 0, what);
+    }
+    // Controllers: one for both axes, or one per axis.
+    let per_axis = replace_nth(
+        VALID,
+        "[magnetic_bearing.controller]",
+        "[magnetic_bearing.controller_x]",
+        1,
+    );
+    assert_error_at(
+        &per_axis,
+        "[[magnetic_bearing]]",
+        1,
+        "`controller_x` needs `controller_y`",
+    );
+    let per_axis = format!("{per_axis}\n[magnetic_bearing.controller_y]\nkp = 1.0\n");
+    let rotor = ModelFile::from_toml_str(&per_axis)
+        .unwrap()
+        .build()
+        .unwrap();
+    assert_eq!(rotor.supports().len(), 2);
+    let both = format!("{VALID}\n[magnetic_bearing.controller_x]\nkp = 1.0\n");
+    assert_error_at(
+        &both,
+        "[magnetic_bearing.controller_x]",
+        0,
+        "give `controller` or `controller_x`, not both",
+    );
+    let none = replace_nth(
+        VALID,
+        "[magnetic_bearing.controller]",
+        "[magnetic_bearing.unused]",
+        0,
+    );
+    assert_error_at(
+        &none,
+        "[magnetic_bearing.unused]",
+        0,
+        "unknown field `unused`",
+    );
+}
+
+#[test]
+fn linear_bearing_tables_are_checked() {
+    let base = format!("{VALID}\n[[linear_bearing]]\nnode = 0\n");
+    let ok = format!("{base}frequencies = [0.0, 100.0]\nkxx = [1e6, 2e6]\nkyy = 1e6\n");
+    let rotor = ModelFile::from_toml_str(&ok).unwrap().build().unwrap();
+    let c = rotor.supports()[0].support.coefficients(50.0).unwrap();
+    assert_eq!(c.stiffness, [[1.5e6, 0.0], [0.0, 1e6]]);
+    let text = format!("{base}kxx = [1e6, 2e6]\n");
+    assert_error_at(
+        &text,
+        "kxx",
+        0,
+        "linear_bearing[0].kxx: an array of values needs `frequencies`",
+    );
+    let text = format!("{base}frequencies = [0.0, 100.0]\ncyy = [1.0, 2.0, 3.0]\n");
+    assert_error_at(&text, "cyy", 0, "needs 2 values, one per frequency; has 3");
+    let text = format!("{base}frequencies = [100.0, 0.0]\nkxx = [1e6, 2e6]\n");
+    assert_error_at(&text, "frequencies", 0, "strictly increasing");
+    let text = format!("{base}kxy = \"stiff\"\n");
+    assert_error_at(&text, "\"stiff\"", 0, "a number or an array of numbers");
+    let text = format!("{base}kxy = inf\n");
+    assert_error_at(&text, "[[linear_bearing]]", 0, "not finite");
+}
+
+#[test]
+fn constraints_are_checked() {
+    let text = format!("{VALID}\n[[constraint]]\nnode = 0\nkind = \"pinned\"\ndofs = [\"z\"]\n");
+    assert_error_at(
+        &text,
+        "kind",
+        0,
+        "constraint[0].kind: give `dofs` or `kind`, not both",
+    );
+    let text = format!("{VALID}\n[[constraint]]\nnode = 0\n");
+    assert_error_at(
+        &text,
+        "[[constraint]]",
+        0,
+        "constraint[0]: needs `dofs` or `kind`",
+    );
+    let first = "[[constraint]]\nnode = 0\ndofs = [\"z\"]\n";
+    let second = "[[constraint]]\nposition = 0.0\ndofs = [\"x\", \"z\"]\n";
+    let text = format!("{VALID}\n{first}\n{second}");
+    assert_error_at(
+        &text,
+        "[[constraint]]",
+        1,
+        "constraint[1]: degree of freedom z of node 0 is constrained twice",
+    );
+}
+
+#[test]
+fn the_first_invalid_entry_in_file_order_is_blamed() {
+    // Shaft segments come first, whatever their place in the text.
+    let text = replace_nth(VALID, "mass = 3.0", "mass = -3.0", 0);
+    let text = replace_nth(&text, "length = 0.1", "length = -0.1", 1);
+    assert_error_at(&text, "length = -0.1", 0, "shaft[2]");
+    // Among many constraints, the later of the first duplicate pair: all 25 DOFs of the five
+    // nodes, then three duplicates.
+    let dofs = ["x", "y", "z", "theta_x", "theta_y"];
+    let pairs = (0..5).flat_map(|node| dofs.map(|dof| (node, dof)));
+    let mut text = VALID.to_string();
+    for (i, (node, dof)) in pairs.chain([(3, "x"), (0, "y"), (4, "z")]).enumerate() {
+        text.push_str(&format!(
+            "\n[[constraint]] # {i}\nnode = {node}\ndofs = [\"{dof}\"]\n"
+        ));
+    }
+    let (line, _, message) = error_of(&text);
+    assert_eq!(line, line_of(&text, "[[constraint]] # 25", 0), "{message}");
+    assert!(
+        message.starts_with("constraint[25]: degree of freedom x of node 3"),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_model_without_shaft_is_an_error_at_the_top() {
+    let (line, column, message) = error_of("name = \"nothing\"\n");
+    assert_eq!((line, column), (1, 1));
+    assert_eq!(message, "top level: the model has no shaft section");
+    let (line, _, _) = error_of("");
+    assert_eq!(line, 1);
+}
+
+#[test]
+fn too_many_elements_is_an_error() {
+    let text = replace_nth(
+        VALID,
+        "elements = 2",
+        &format!("elements = {}", MAX_ELEMENTS),
+        0,
+    );
+    assert_error_at(
+        &text,
+        "elements = 100000",
+        0,
+        "shaft[1].elements: the shaft would have 100001 elements",
+    );
+    let text = replace_nth(VALID, "elements = 2", "elements = 18446744073709551615", 0);
+    assert_error_at(&text, "elements = 1844", 0, "at most 100000");
+}
+
+#[test]
+fn columns_count_characters() {
+    // "name = \"µµµ\"" is 12 characters (18 bytes): the stray text starts at column 13.
+    let text = replace_nth(VALID, "name = \"test rotor\"", "name = \"µµµ\"; oops", 0);
+    let (line, column, _) = error_of(&text);
+    assert_eq!((line, column), (1, 13));
+    let text = replace_nth(VALID, "length = 0.2", "length = -0.2 # µ€", 0);
+    let text = text.replace("name = \"test rotor\"", "name = \"€€€€€€€\"");
+    assert_error_at(
+        &text,
+        "length = -0.2",
+        0,
+        "shaft[1]: invalid shaft segment 1: length",
+    );
+}
+
+#[test]
+fn unreadable_files_are_io_errors() {
+    let path = models_dir().join("no such file.toml");
+    match ModelFile::from_path(&path) {
+        Err(Error::Io { path: p, message }) => {
+            assert!(p.ends_with("no such file.toml"));
+            assert!(!message.is_empty());
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn errors_of_a_changed_model_refer_to_its_written_text() {
+    let mut file = ModelFile::from_toml_str(VALID).unwrap();
+    file.shaft[2].length = -1.0;
+    let text = file.to_toml_string().unwrap();
+    for result in [file.build().map(|_| ()), file.to_builder().map(|_| ())] {
+        match result {
+            Err(Error::ModelFile { line, message, .. }) => {
+                assert_eq!(line, line_of(&text, "length = -1.0", 0), "{text}");
+                assert!(message.starts_with("shaft[2]: invalid shaft segment 2: length"));
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+    file.shaft.clear();
+    assert!(matches!(
+        file.build(),
+        Err(Error::ModelFile {
+            line: 1,
+            column: 1,
+            ..
+        })
+    ));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Garbage never panics
+
+/// Reading must never panic; what it accepts must build and round-trip.
+fn read_anything(text: &str) {
+    if let Ok(file) = ModelFile::from_toml_str(text) {
+        file.build().unwrap();
+        let again = ModelFile::from_toml_str(&file.to_toml_string().unwrap()).unwrap();
+        assert_eq!(again, file);
+    }
+}
+
+/// Inserting `insert` at character `at` after removing `remove` characters there.
+fn mutate(text: &str, at: usize, remove: usize, insert: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let at = at % (chars.len() + 1);
+    let end = (at + remove).min(chars.len());
+    let mut out: String = chars[..at].iter().collect();
+    out.push_str(insert);
+    out.extend(&chars[end..]);
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    #[test]
+    fn arbitrary_text_never_panics(text in "\\PC{0,200}") {
+        read_anything(&text);
+    }
+
+    #[test]
+    fn arbitrary_toml_like_text_never_panics(
+        text in concat!(
+            "([a-z_]{1,8} = [-0-9.e\\[\\], \"a-z]{0,12}\n",
+            "|\\[\\[?[a-z_.]{1,16}\\]\\]?\n){0,12}",
+        )
+    ) {
+        read_anything(&text);
+    }
+
+    #[test]
+    fn mutations_of_a_valid_file_never_panic(
+        at in 0usize..4000,
+        remove in 0usize..40,
+        insert in "[-0-9a-z_.=\\[\\]{}\", \n#]{0,12}",
+        which in 0usize..2,
+    ) {
+        let text = if which == 0 { VALID.to_string() } else {
+            std::fs::read_to_string(models_dir().join("overhung_rotor.toml")).unwrap()
+        };
+        read_anything(&mutate(&text, at, remove, &insert));
+    }
+}
