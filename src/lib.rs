@@ -14,8 +14,8 @@ pub mod section;
 pub mod support;
 
 pub use analysis::{
-    Modal, ModalSolution, Mode, NodalLoad, StaticSolution, StaticSupportModel, Statics,
-    SupportPolicy, UndampedModal, UndampedMode, Whirl,
+    Campbell, CampbellDiagram, Modal, ModalSolution, Mode, NodalLoad, StaticSolution,
+    StaticSupportModel, Statics, SupportPolicy, UndampedModal, UndampedMode, Whirl,
 };
 pub use element::{BeamTheory, Disk, PointMass, ShaftElement};
 pub use error::{Error, Result};

@@ -3,6 +3,7 @@
 mod amb;
 mod amb_rotor;
 mod builder;
+mod campbell;
 mod common;
 mod elements;
 mod modal;

@@ -1,11 +1,13 @@
 //! Analyses over a [`Rotor`](crate::Rotor): small structs configured by setters, solved by
 //! `solve()`, returning plain-data results.
 
+pub mod campbell;
 pub mod modal;
 pub mod statics;
 mod system;
 pub mod undamped;
 
+pub use campbell::{Branch, Campbell, CampbellDiagram, CriticalSpeed};
 pub use modal::{
     Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, STABILITY_MARGIN, Stability,
     SupportPolicy, Whirl,
