@@ -10,11 +10,12 @@ pub mod material;
 pub mod model;
 #[cfg(feature = "serde")]
 pub mod model_file;
+pub mod paper;
 pub mod section;
 pub mod support;
 
 pub use analysis::{
-    Campbell, CampbellDiagram, Modal, ModalSolution, Mode, NodalLoad, StaticSolution,
+    Campbell, CampbellDiagram, EigenSolver, Modal, ModalSolution, Mode, NodalLoad, StaticSolution,
     StaticSupportModel, Statics, SupportPolicy, UndampedModal, UndampedMode, Whirl,
 };
 pub use element::{BeamTheory, Disk, PointMass, ShaftElement};

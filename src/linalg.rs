@@ -18,6 +18,7 @@ use faer::{Col, ColMut};
 pub const SINGULAR_CONDITION: f64 = 1e14;
 
 /// A factored sparse square system `A x = b`.
+#[derive(Debug)]
 pub(crate) struct SparseLu {
     lu: Lu<usize, f64>,
     scale: Vec<f64>,

@@ -3,6 +3,7 @@
 
 use crate::common::{assert_rel, steel};
 use num_complex::Complex64;
+use rotordyn::analysis::modal;
 use rotordyn::support::magnetic::Axis;
 use rotordyn::*;
 use std::f64::consts::PI;
@@ -435,4 +436,51 @@ fn frozen_magnetic_bearing_at_zero_speed_is_an_error() {
     );
     assert!(Modal::new(&rotor).speed(f64::NAN).solve().is_err());
     assert!(Modal::new(&rotor).modes(0).solve().is_err());
+}
+
+#[test]
+fn shift_invert_solver_finds_the_same_lowest_modes() {
+    let n = 60;
+    let rotor = RotorBuilder::new()
+        .shaft(ShaftSegment::solid(2.0, 0.08, &steel()).with_elements(n))
+        .disk(n / 3, Disk::new(30.0, 0.3, 0.6))
+        .disk(2 * n / 3, Disk::new(20.0, 0.2, 0.4))
+        .support(0, LinearBearing::isotropic(5e7, 2e3).unwrap())
+        .support(
+            n,
+            LinearBearing::constant(SupportCoefficients {
+                stiffness: [[4e7, 2e6], [-2e6, 6e7]],
+                damping: [[3e3, 0.0], [0.0, 1e3]],
+            })
+            .unwrap(),
+        )
+        .build()
+        .unwrap();
+    let dense = Modal::new(&rotor).speed(1000.0).modes(12).solve().unwrap();
+    let partial = Modal::new(&rotor)
+        .speed(1000.0)
+        .modes(12)
+        .solver(EigenSolver::ShiftInvert)
+        .solve()
+        .unwrap();
+    assert_eq!(partial.modes.len(), 12);
+    for (d, p) in dense.modes.iter().zip(&partial.modes) {
+        assert_rel(p.damped_frequency, d.damped_frequency, 1e-9);
+        assert_rel(p.eigenvalue.re, d.eigenvalue.re, 1e-6);
+        assert_eq!(p.whirl, d.whirl);
+        assert!(modal::mac(&p.shape, &d.shape) > 1.0 - 1e-9);
+    }
+    // Exact support dynamics need the dense solver.
+    let amb = amb_rotor(Disk::new(10.0, 0.1, 0.2));
+    let err = Modal::new(&amb)
+        .speed(500.0)
+        .solver(EigenSolver::ShiftInvert)
+        .solve();
+    assert!(matches!(err, Err(Error::Numerical { .. })));
+    let frozen = Modal::new(&amb)
+        .speed(500.0)
+        .policy(SupportPolicy::RunningSpeed)
+        .solver(EigenSolver::ShiftInvert)
+        .solve();
+    assert!(frozen.is_ok());
 }

@@ -3,14 +3,15 @@
 
 pub mod campbell;
 pub mod modal;
+mod partial;
 pub mod statics;
 mod system;
 pub mod undamped;
 
 pub use campbell::{Branch, Campbell, CampbellDiagram, CriticalSpeed};
 pub use modal::{
-    Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, STABILITY_MARGIN, Stability,
-    SupportPolicy, Whirl,
+    EigenSolver, Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, STABILITY_MARGIN,
+    Stability, SupportPolicy, Whirl,
 };
 pub use statics::{ConstraintReaction, NodalLoad, StaticSolution, StaticSupportModel, Statics};
 pub use undamped::{UndampedModal, UndampedMode};

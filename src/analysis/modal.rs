@@ -25,9 +25,10 @@
 //!
 //! **Frequency-dependent supports** (errata E6) follow a [`SupportPolicy`].
 
-use super::system::{LateralSystem, SupportEvaluation, SupportTerms};
+use super::partial::SparseLateralSystem;
+use super::system::{LateralSystem, SupportEvaluation, SupportTerms, support_terms};
 use crate::error::{Error, Result, finite, positive};
-use crate::model::{DOF_PER_NODE, GlobalMatrix, Rotor, SupportAt};
+use crate::model::{DOF_PER_NODE, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use faer::Mat;
 use num_complex::Complex64;
 
@@ -52,6 +53,20 @@ pub enum SupportPolicy {
     /// [`SupportPolicy::ModeFrequency`]. The reference for stability. The default.
     #[default]
     Exact,
+}
+
+/// Which eigensolver a modal analysis uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum EigenSolver {
+    /// Dense eigendecomposition of the whole (scaled) state matrix: every eigenvalue, any
+    /// support policy. The default; right for models up to a few hundred DOFs.
+    #[default]
+    Dense,
+    /// Krylov–Schur on the shift-inverted operator with a sparse LU of K: only the lowest
+    /// `2 × modes + 8` eigenvalues, for large models. Supports are evaluated at frequencies
+    /// ([`SupportPolicy::RunningSpeed`] or [`SupportPolicy::ModeFrequency`]); the stability
+    /// summary covers the computed eigenvalues only.
+    ShiftInvert,
 }
 
 /// Whirl direction of a mode relative to the spin.
@@ -151,6 +166,7 @@ pub struct Modal<'a> {
     tolerance: f64,
     max_iterations: usize,
     damping: Option<&'a GlobalMatrix>,
+    solver: EigenSolver,
 }
 
 impl<'a> Modal<'a> {
@@ -165,6 +181,7 @@ impl<'a> Modal<'a> {
             tolerance: 1e-8,
             max_iterations: 100,
             damping: None,
+            solver: EigenSolver::Dense,
         }
     }
 
@@ -207,6 +224,12 @@ impl<'a> Modal<'a> {
         self
     }
 
+    /// The eigensolver (default [`EigenSolver::Dense`]).
+    pub fn solver(mut self, solver: EigenSolver) -> Self {
+        self.solver = solver;
+        self
+    }
+
     /// Prepares the structural matrices once, for solves at many speeds.
     ///
     /// # Errors
@@ -222,8 +245,19 @@ impl<'a> Modal<'a> {
                 reason: "must be at least 1",
             });
         }
+        let backend = match self.solver {
+            EigenSolver::Dense => {
+                Backend::Dense(Box::new(LateralSystem::new(self.rotor, self.damping)?))
+            }
+            EigenSolver::ShiftInvert => Backend::ShiftInvert(Box::new(SparseLateralSystem::new(
+                self.rotor,
+                self.damping,
+            )?)),
+        };
         Ok(PreparedModal {
-            system: LateralSystem::new(self.rotor, self.damping)?,
+            rotor: self.rotor,
+            free: self.rotor.free_lateral_dofs(),
+            backend,
             config: self.clone(),
         })
     }
@@ -243,8 +277,17 @@ impl<'a> Modal<'a> {
 /// A modal analysis with its structural matrices prepared; solve it at any speed.
 #[derive(Debug)]
 pub struct PreparedModal<'a> {
-    system: LateralSystem<'a>,
+    rotor: &'a Rotor,
+    free: DofSelection,
+    backend: Backend,
     config: Modal<'a>,
+}
+
+/// The eigensolver behind a prepared analysis.
+#[derive(Debug)]
+enum Backend {
+    Dense(Box<LateralSystem>),
+    ShiftInvert(Box<SparseLateralSystem>),
 }
 
 /// Raw eigenpairs of one evaluation: eigenvalues and the displacement part of the
@@ -269,7 +312,7 @@ impl PreparedModal<'_> {
                 && s.support.is_frequency_dependent()
                 && !dynamic(s)
         };
-        let iterate = self.system.rotor.supports().iter().any(matched);
+        let iterate = self.rotor.supports().iter().any(matched);
         let start = if speed != 0.0 || cfg.policy == SupportPolicy::RunningSpeed {
             speed.abs()
         } else {
@@ -286,9 +329,11 @@ impl PreparedModal<'_> {
                 }
             }
         };
-        let base = self.eigenpairs(speed, &self.system.support_terms(evaluate(start))?)?;
+        let base = self.eigenpairs(
+            speed,
+            &support_terms(self.rotor, &self.free, evaluate(start))?,
+        )?;
         let any_frequency_dependent = self
-            .system
             .rotor
             .supports()
             .iter()
@@ -340,7 +385,10 @@ impl PreparedModal<'_> {
     {
         let cfg = &self.config;
         let follow = |omega: f64, previous: &Mode| -> Result<Mode> {
-            let pairs = self.eigenpairs(speed, &self.system.support_terms(evaluate(omega))?)?;
+            let pairs = self.eigenpairs(
+                speed,
+                &support_terms(self.rotor, &self.free, evaluate(omega))?,
+            )?;
             let (modes, _) = self.classify(speed, &pairs, Some(omega));
             modes
                 .into_iter()
@@ -387,12 +435,20 @@ impl PreparedModal<'_> {
     }
 
     fn eigenpairs(&self, speed: f64, terms: &SupportTerms) -> Result<Eigenpairs> {
-        let (a, scale) = self.system.scaled_state_matrix(speed, terms);
+        let system = match &self.backend {
+            Backend::Dense(system) => system,
+            Backend::ShiftInvert(sparse) => {
+                let count = self.config.modes.saturating_mul(2).saturating_add(8);
+                let (values, vectors) = sparse.lowest(speed, terms, count)?;
+                return Ok(Eigenpairs { values, vectors });
+            }
+        };
+        let (a, scale) = system.scaled_state_matrix(speed, terms);
         let eig = a.eigen().map_err(|e| Error::Numerical {
             what: "state-space eigenproblem",
             reason: format!("{e:?}"),
         })?;
-        let n = self.system.n();
+        let n = self.free.len();
         let s = eig.S().column_vector();
         let values: Vec<Complex64> = s.iter().copied().collect();
         let u = eig.U();
@@ -407,7 +463,7 @@ impl PreparedModal<'_> {
         pairs: &Eigenpairs,
         support_frequency: Option<f64>,
     ) -> (Vec<Mode>, Vec<f64>) {
-        let rotor = self.system.rotor;
+        let rotor = self.rotor;
         let mut modes = Vec::new();
         let mut overdamped = Vec::new();
         for (k, &lambda) in pairs.values.iter().enumerate() {
@@ -420,10 +476,10 @@ impl PreparedModal<'_> {
             if lambda.im < 0.0 {
                 continue;
             }
-            let local: Vec<Complex64> = (0..self.system.n())
+            let local: Vec<Complex64> = (0..self.free.len())
                 .map(|i| pairs.vectors[(i, k)])
                 .collect();
-            let shape = normalized_shape(&self.system.free.expand_vector(&local, rotor.n_dofs()));
+            let shape = normalized_shape(&self.free.expand_vector(&local, rotor.n_dofs()));
             let (re, im) = (lambda.re, lambda.im);
             modes.push(Mode {
                 eigenvalue: lambda,

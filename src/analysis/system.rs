@@ -27,8 +27,7 @@ pub(crate) enum SupportEvaluation {
 
 /// The dense free lateral system with the structural products precomputed.
 #[derive(Debug)]
-pub(crate) struct LateralSystem<'a> {
-    pub rotor: &'a Rotor,
+pub(crate) struct LateralSystem {
     pub free: DofSelection,
     /// M⁻¹.
     pub minv: Mat<f64>,
@@ -76,9 +75,9 @@ impl SupportTerms {
     }
 }
 
-impl<'a> LateralSystem<'a> {
+impl LateralSystem {
     /// Prepares the system; `damping` is an optional extra global damping matrix.
-    pub fn new(rotor: &'a Rotor, damping: Option<&GlobalMatrix>) -> Result<Self> {
+    pub fn new(rotor: &Rotor, damping: Option<&GlobalMatrix>) -> Result<Self> {
         let free = rotor.free_lateral_dofs();
         if free.is_empty() {
             return Err(Error::Numerical {
@@ -114,7 +113,6 @@ impl<'a> LateralSystem<'a> {
             None => Mat::zeros(free.len(), free.len()),
         };
         Ok(Self {
-            rotor,
             free,
             minv,
             minv_k,
@@ -126,56 +124,6 @@ impl<'a> LateralSystem<'a> {
     /// Number of free lateral DOFs.
     pub fn n(&self) -> usize {
         self.free.len()
-    }
-
-    /// Evaluates every support with `how(support)`.
-    pub fn support_terms(
-        &self,
-        how: impl Fn(&SupportAt) -> SupportEvaluation,
-    ) -> Result<SupportTerms> {
-        let mut terms = SupportTerms::default();
-        let free = |(r, c, v): (usize, usize, f64)| {
-            Some((self.free.local_index(r)?, self.free.local_index(c)?, v))
-        };
-        for s in self.rotor.supports() {
-            match how(s) {
-                SupportEvaluation::At(omega) => {
-                    let coef = s.support.coefficients(omega)?;
-                    if !coef.is_finite() {
-                        return Err(Error::Numerical {
-                            what: "support coefficients",
-                            reason: format!("not finite at node {} for ω = {omega}", s.node),
-                        });
-                    }
-                    let k = s.stiffness_entries(&coef.stiffness, [false; 2]);
-                    terms.stiffness.extend(k.into_iter().filter_map(free));
-                    let c = s.damping_entries(&coef.damping);
-                    terms.damping.extend(c.into_iter().filter_map(free));
-                }
-                SupportEvaluation::Dynamic => {
-                    let axes = s.support.dynamics().ok_or(Error::Numerical {
-                        what: "exact support model",
-                        reason: format!("the support at node {} has no internal dynamics", s.node),
-                    })?;
-                    let k = s.stiffness_entries(&s.support.actuator_stiffness(), [true; 2]);
-                    terms.stiffness.extend(k.into_iter().filter_map(free));
-                    for (dof, dynamics) in [Dof::X, Dof::Y].into_iter().zip(axes) {
-                        let actuator = self.free.local_index(dof.global(s.node));
-                        let sensor = self.free.local_index(dof.global(s.sensor_node));
-                        if let (Some(a), Some(se)) = (actuator, sensor) {
-                            // f = C z + D u_s: the feedthrough is a (negative) stiffness.
-                            terms.stiffness.push((a, se, -dynamics.d));
-                        }
-                        terms.dynamics.push(DynamicAxis {
-                            actuator,
-                            sensor,
-                            dynamics,
-                        });
-                    }
-                }
-            }
-        }
-        Ok(terms)
     }
 
     /// The first-order state matrix of Eq. 17 at spin `speed` with the given support terms,
@@ -270,4 +218,54 @@ impl<'a> LateralSystem<'a> {
         }
         (a, d)
     }
+}
+
+/// Evaluates every support of `rotor` with `how(support)`, on the DOFs of `free`.
+pub(crate) fn support_terms(
+    rotor: &Rotor,
+    free: &DofSelection,
+    how: impl Fn(&SupportAt) -> SupportEvaluation,
+) -> Result<SupportTerms> {
+    let mut terms = SupportTerms::default();
+    let on_free =
+        |(r, c, v): (usize, usize, f64)| Some((free.local_index(r)?, free.local_index(c)?, v));
+    for s in rotor.supports() {
+        match how(s) {
+            SupportEvaluation::At(omega) => {
+                let coef = s.support.coefficients(omega)?;
+                if !coef.is_finite() {
+                    return Err(Error::Numerical {
+                        what: "support coefficients",
+                        reason: format!("not finite at node {} for ω = {omega}", s.node),
+                    });
+                }
+                let k = s.stiffness_entries(&coef.stiffness, [false; 2]);
+                terms.stiffness.extend(k.into_iter().filter_map(on_free));
+                let c = s.damping_entries(&coef.damping);
+                terms.damping.extend(c.into_iter().filter_map(on_free));
+            }
+            SupportEvaluation::Dynamic => {
+                let axes = s.support.dynamics().ok_or(Error::Numerical {
+                    what: "exact support model",
+                    reason: format!("the support at node {} has no internal dynamics", s.node),
+                })?;
+                let k = s.stiffness_entries(&s.support.actuator_stiffness(), [true; 2]);
+                terms.stiffness.extend(k.into_iter().filter_map(on_free));
+                for (dof, dynamics) in [Dof::X, Dof::Y].into_iter().zip(axes) {
+                    let actuator = free.local_index(dof.global(s.node));
+                    let sensor = free.local_index(dof.global(s.sensor_node));
+                    if let (Some(a), Some(se)) = (actuator, sensor) {
+                        // f = C z + D u_s: the feedthrough is a (negative) stiffness.
+                        terms.stiffness.push((a, se, -dynamics.d));
+                    }
+                    terms.dynamics.push(DynamicAxis {
+                        actuator,
+                        sensor,
+                        dynamics,
+                    });
+                }
+            }
+        }
+    }
+    Ok(terms)
 }

@@ -1,0 +1,68 @@
+//! The rotor of Tang et al. (the seed paper), as the crate reads Table 1.
+//!
+//! Table 1 gives segment lengths and diameters, 16 nodes, the disk at node 8 and the AMB data,
+//! but not the element-by-element arrangement nor the AMB nodes. This module fixes our reading
+//! (an assumption; say so wherever results are shown):
+//!
+//! | segment | length \[mm\] | outer diameter \[mm\] | elements |
+//! |---|---|---|---|
+//! | L1 | 15 | 20 | 1 |
+//! | L2 | 8 | 25 | 1 |
+//! | L3 | 60 | 35 | 4 |
+//! | L4 | 70 | 35 | 5 |
+//! | L5 | 20 | 30 | 2 |
+//! | L6 | 27 | 50 | 2 |
+//!
+//! 15 elements, 16 nodes over 200 mm; the disk (m = 4.8 kg, J_d = 1.25e-2, J_p = 2.5e-2 kg·m²)
+//! at node index 7 (z = 97 mm); two Table 1 magnetic bearings (μ0 = 1.3e-6 as printed, errata
+//! defaults b = T_s = 1e-4 s, a = 0.25) at node indices 4 and 9 (z = 53 and 125 mm); steel with
+//! E = 200 GPa, ρ = 7850 kg/m³, ν = 0.3; gravity g = 10 m/s² along −y.
+
+use crate::element::Disk;
+use crate::error::Result;
+use crate::material::Material;
+use crate::model::{Rotor, RotorBuilder, ShaftSegment};
+use crate::support::MagneticBearing;
+
+/// Segments L1–L6: (length \[m\], outer diameter \[m\], elements).
+pub const SEGMENTS: [(f64, f64, usize); 6] = [
+    (0.015, 0.020, 1),
+    (0.008, 0.025, 1),
+    (0.060, 0.035, 4),
+    (0.070, 0.035, 5),
+    (0.020, 0.030, 2),
+    (0.027, 0.050, 2),
+];
+
+/// Node index of the disk (node 8 counted from 1).
+pub const DISK_NODE: usize = 7;
+
+/// Node indices of the two magnetic bearings (nodes 5 and 10 counted from 1).
+pub const AMB_NODES: [usize; 2] = [4, 9];
+
+/// Gravitational acceleration of the paper \[m/s²\].
+pub const GRAVITY: f64 = 10.0;
+
+/// The shaft, disk and gravity, without supports: add your own.
+pub fn shaft_and_disk() -> RotorBuilder {
+    let steel = Material::paper_steel();
+    SEGMENTS
+        .iter()
+        .fold(RotorBuilder::new(), |b, &(l, d, n)| {
+            b.shaft(ShaftSegment::solid(l, d, &steel).with_elements(n))
+        })
+        .disk(DISK_NODE, Disk::paper())
+        .gravity([0.0, -GRAVITY, 0.0])
+}
+
+/// The paper rotor on its two Table 1 magnetic bearings at bias current `bias_current` \[A\].
+///
+/// # Errors
+/// An invalid bias current.
+pub fn rotor(bias_current: f64) -> Result<Rotor> {
+    let amb = MagneticBearing::paper_table1(bias_current)?;
+    shaft_and_disk()
+        .support(AMB_NODES[0], amb.clone())
+        .support(AMB_NODES[1], amb)
+        .build()
+}
