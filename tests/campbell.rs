@@ -193,3 +193,28 @@ fn invalid_sweeps_are_errors() {
             .is_err()
     );
 }
+
+#[test]
+fn degenerate_pairs_at_rest_split_into_continuous_branches() {
+    // An isotropic rotor: at Ω = 0 every mode is a double pair with arbitrary shapes; the
+    // branches must still continue to their own forward and backward modes, not jump.
+    let rotor = RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.8, 0.05, &steel()).with_elements(8))
+        .disk(4, Disk::new(10.0, 0.05, 0.1))
+        .support(0, LinearBearing::isotropic(1e7, 500.0).unwrap())
+        .support(8, LinearBearing::isotropic(1e7, 500.0).unwrap())
+        .build()
+        .unwrap();
+    let diagram = Campbell::new(&rotor)
+        .speeds(linspace(0.0, 600.0, 7))
+        .modes(4)
+        .solve()
+        .unwrap();
+    for br in &diagram.branches {
+        for w in br.damped_frequency.windows(2) {
+            assert!((w[1] - w[0]).abs() < 0.05 * w[0], "jump {} -> {}", w[0], w[1]);
+        }
+    }
+    let whirls: Vec<Whirl> = diagram.branches.iter().map(|b| b.whirl).collect();
+    assert_eq!(whirls.iter().filter(|&&w| w == Whirl::Forward).count(), 2, "{whirls:?}");
+}

@@ -2,9 +2,9 @@
 //!
 //! Each speed is solved independently (in parallel with the `rayon` feature). Branches start as
 //! the lowest modes at the first speed and are continued from speed to speed by the modal
-//! assurance criterion (MAC) of the complex shapes: the pair (branch, new mode) with the largest
-//! MAC is matched first, then the next, so that crossing branches keep their identity instead
-//! of being re-sorted by frequency.
+//! assurance criterion (MAC) of the complex shapes' translations, less a penalty on the relative
+//! frequency change: the pair (branch, new mode) with the best score is matched first, then the
+//! next, so that crossing branches keep their identity instead of being re-sorted by frequency.
 //!
 //! A **critical speed** is where a branch crosses an excitation line ω = s·Ω (s = 1 for
 //! unbalance): a sign change of `ω_d(Ω) − sΩ` between two speeds, located by linear
@@ -187,7 +187,21 @@ fn solve_all(prepared: &PreparedModal<'_>, speeds: &[f64]) -> Result<Vec<ModalSo
     speeds.iter().map(|&w| prepared.solve_at(w)).collect()
 }
 
-/// Follows the `n` lowest modes of the first speed through all speeds by MAC.
+/// Weight of the relative frequency change against the MAC in the tracking score: a candidate
+/// 10 % away in frequency loses 0.2 of MAC. It separates a degenerate pair's partner (close in
+/// frequency, MAC ≈ 0.5) from an unrelated mode of similar shape far away in frequency.
+const FREQUENCY_WEIGHT: f64 = 2.0;
+
+/// The lateral translations (x, y of every node) of a shape: the MAC compares those only, so that
+/// rotations \[rad\] and translations \[m\] are not weighed against each other.
+fn translations(shape: &[num_complex::Complex64]) -> Vec<num_complex::Complex64> {
+    shape
+        .chunks(crate::model::DOF_PER_NODE)
+        .flat_map(|node| [node[0], node[1]])
+        .collect()
+}
+
+/// Follows the `n` lowest modes of the first speed through all speeds by MAC and frequency.
 fn track(solutions: &[ModalSolution], n: usize) -> Vec<Branch> {
     let first = &solutions[0].modes;
     let n = n.min(first.len());
@@ -205,8 +219,12 @@ fn track(solutions: &[ModalSolution], n: usize) -> Vec<Branch> {
     for sol in &solutions[1..] {
         let mut pairs: Vec<(f64, usize, usize)> = Vec::with_capacity(n * sol.modes.len());
         for (b, prev) in last.iter().enumerate() {
+            let shape = translations(&prev.shape);
             for (c, cand) in sol.modes.iter().enumerate() {
-                pairs.push((mac(&prev.shape, &cand.shape), b, c));
+                let relative = (cand.damped_frequency - prev.damped_frequency).abs()
+                    / prev.damped_frequency.max(f64::MIN_POSITIVE);
+                let score = mac(&shape, &translations(&cand.shape)) - FREQUENCY_WEIGHT * relative;
+                pairs.push((score, b, c));
             }
         }
         pairs.sort_by(|x, y| y.0.total_cmp(&x.0));

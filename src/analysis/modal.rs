@@ -32,8 +32,11 @@ use crate::model::{DOF_PER_NODE, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use faer::Mat;
 use num_complex::Complex64;
 
-/// Eigenvalues with |Im λ| ≤ this × |λ| are reported as real (overdamped) roots.
-pub const REAL_ROOT_TOLERANCE: f64 = 1e-6;
+/// Eigenvalues with |Im λ| ≤ this × |λ| are reported as real (overdamped) roots: ζ > 0.9999995,
+/// a decay by more than e^6000 within one period. Besides true real roots this catches the
+/// repeated real roots of isotropic rotors, which floating point or the gyroscopic coupling split
+/// into pairs with a tiny imaginary part.
+pub const REAL_ROOT_TOLERANCE: f64 = 1e-3;
 
 /// Relative growth rate Re λ / |λ| below which an eigenvalue counts as neutral, not unstable:
 /// the eigensolver's resolution on stiff models is about 1e-7 of |λ|.
@@ -467,8 +470,6 @@ impl PreparedModal<'_> {
         let mut modes = Vec::new();
         let mut overdamped = Vec::new();
         for (k, &lambda) in pairs.values.iter().enumerate() {
-            // Repeated real roots (the x and y axes of an isotropic rotor) split into pairs
-            // with Im λ ~ √ε |λ| in floating point: those are real.
             if lambda.im.abs() <= REAL_ROOT_TOLERANCE * lambda.norm().max(f64::MIN_POSITIVE) {
                 overdamped.push(lambda.re);
                 continue;
