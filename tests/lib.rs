@@ -4,6 +4,8 @@ mod amb;
 mod amb_rotor;
 mod builder;
 mod campbell;
+#[cfg(feature = "cli")]
+mod cli;
 mod common;
 mod elements;
 mod modal;

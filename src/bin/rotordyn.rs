@@ -1,0 +1,500 @@
+//! `rotordyn`: runs rotordyn's analyses on a model file and prints the results as JSON.
+//!
+//! ```text
+//! rotordyn static   MODEL [--frozen-at W]
+//! rotordyn modal    MODEL --speed W [--modes N] [--policy P]
+//! rotordyn campbell MODEL --speeds START:STOP:N [--order S]... [--modes N] [--policy P]
+//! ```
+//!
+//! A thin layer over the library (feature `cli`): parse the arguments, read the model file
+//! ([`ModelFile`]), run the analysis, map the result to the output structs below and write them
+//! to stdout. The JSON schema, units and exit codes are documented in `docs/cli.md`.
+//!
+//! Exit codes: 0 on success, 1 for a model file or analysis error (`rotordyn: <message>` on
+//! stderr), 2 for a usage error (clap's message on stderr). Nothing is written to stdout unless
+//! the analysis succeeded.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use rotordyn::{
+    Campbell, CampbellDiagram, Modal, ModalSolution, ModelFile, Rotor, StaticSolution,
+    StaticSupportModel, Statics, SupportPolicy,
+};
+use serde::Serialize;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// The most speeds a `--speeds` range may ask for: a guard against a typo.
+const MAX_SPEEDS: usize = 100_000;
+
+/// Rotordynamic analyses of a rotor model file (TOML, see docs/model-files.md), printed as
+/// JSON to stdout. Units are SI: rad/s, m, N.
+#[derive(Debug, Parser)]
+#[command(name = "rotordyn", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Static deflection under gravity: displacements per node, support forces, constraint
+    /// reactions.
+    Static {
+        /// The model file (TOML).
+        model: PathBuf,
+        /// Evaluate every support as its stiffness frozen at this frequency [rad/s] (the
+        /// paper's treatment) instead of its own static behaviour (integral action holds
+        /// position).
+        #[arg(long, value_name = "W", value_parser = finite_number, allow_hyphen_values = true)]
+        frozen_at: Option<f64>,
+    },
+    /// Damped, gyroscopic modal analysis at one spin speed.
+    Modal {
+        /// The model file (TOML).
+        model: PathBuf,
+        /// Spin speed [rad/s] (negative: about -z).
+        #[arg(long, value_name = "W", value_parser = finite_number, allow_hyphen_values = true)]
+        speed: f64,
+        /// Number of lowest oscillatory modes to report.
+        #[arg(long, value_name = "N", default_value_t = 12, value_parser = at_least_one)]
+        modes: usize,
+        /// How frequency-dependent supports are evaluated.
+        #[arg(long, value_enum, default_value_t = Policy::Exact)]
+        policy: Policy,
+    },
+    /// Campbell diagram: modal analyses over a speed range, modes tracked across speeds,
+    /// critical speeds and the stability threshold.
+    Campbell {
+        /// The model file (TOML).
+        model: PathBuf,
+        /// N equally spaced spin speeds from START to STOP [rad/s], both included (N = 1: START
+        /// alone).
+        #[arg(long, value_name = "START:STOP:N", value_parser = speed_range, allow_hyphen_values = true)]
+        speeds: Speeds,
+        /// Excitation order s of a line ω = s·Ω for critical speeds (repeat for several).
+        #[arg(long = "order", value_name = "S", default_value = "1", value_parser = finite_number, allow_hyphen_values = true)]
+        orders: Vec<f64>,
+        /// Number of branches (modes) to track.
+        #[arg(long, value_name = "N", default_value_t = 6, value_parser = at_least_one)]
+        modes: usize,
+        /// How frequency-dependent supports are evaluated.
+        #[arg(long, value_enum, default_value_t = Policy::Exact)]
+        policy: Policy,
+    },
+}
+
+/// [`SupportPolicy`] on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Policy {
+    /// Exact state-space models of supports with internal dynamics (magnetic bearings); other
+    /// frequency-dependent supports at each mode's frequency.
+    Exact,
+    /// Coefficients at the running speed for every mode.
+    RunningSpeed,
+    /// Coefficients at each mode's own frequency (fixed-point iteration per mode).
+    ModeFrequency,
+}
+
+impl Policy {
+    fn library(self) -> SupportPolicy {
+        match self {
+            Policy::Exact => SupportPolicy::Exact,
+            Policy::RunningSpeed => SupportPolicy::RunningSpeed,
+            Policy::ModeFrequency => SupportPolicy::ModeFrequency,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Policy::Exact => "exact",
+            Policy::RunningSpeed => "running-speed",
+            Policy::ModeFrequency => "mode-frequency",
+        }
+    }
+}
+
+// --- Argument parsers (their errors are clap usage errors: exit code 2) -----------------------
+
+fn finite_number(text: &str) -> Result<f64, String> {
+    let value: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number"))?;
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(format!("`{text}` is not finite"))
+    }
+}
+
+fn at_least_one(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if n >= 1 => Ok(n),
+        _ => Err(format!("`{text}` is not an integer >= 1")),
+    }
+}
+
+/// The speeds of a `--speeds` range [rad/s].
+#[derive(Debug, Clone)]
+struct Speeds(Vec<f64>);
+
+/// `START:STOP:N`: N equally spaced speeds from START to STOP, both included.
+fn speed_range(text: &str) -> Result<Speeds, String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [start, stop, n] = parts[..] else {
+        return Err(format!(
+            "`{text}` is not START:STOP:N (three fields separated by `:`, e.g. 0:1000:51)"
+        ));
+    };
+    let number = |what: &str, field: &str| finite_number(field).map_err(|e| format!("{what} {e}"));
+    let (start, stop) = (number("START", start)?, number("STOP", stop)?);
+    let n = match n.trim().parse::<usize>() {
+        Ok(n) if n >= 1 => n,
+        _ => return Err(format!("N `{n}` is not an integer >= 1")),
+    };
+    if n > MAX_SPEEDS {
+        return Err(format!("N = {n} speeds is too many (at most {MAX_SPEEDS})"));
+    }
+    if n == 1 {
+        return Ok(Speeds(vec![start]));
+    }
+    if start >= stop {
+        return Err(format!(
+            "START ({start}) must be less than STOP ({stop}) when N > 1"
+        ));
+    }
+    let step = (stop - start) / (n - 1) as f64;
+    if !step.is_finite() {
+        return Err(format!("the range {start} to {stop} is too wide"));
+    }
+    Ok(Speeds(
+        (0..n)
+            .map(|i| {
+                if i + 1 == n {
+                    stop
+                } else {
+                    start + step * i as f64
+                }
+            })
+            .collect(),
+    ))
+}
+
+// --- Output -----------------------------------------------------------------------------------
+
+/// A number that JSON can hold: NaN and infinities become `null` (and −0 becomes 0).
+fn json_number(value: f64) -> Option<f64> {
+    value.is_finite().then_some(value + 0.0)
+}
+
+fn json_numbers(values: &[f64]) -> Vec<Option<f64>> {
+    values.iter().copied().map(json_number).collect()
+}
+
+#[derive(Serialize)]
+struct StaticOutput {
+    /// `"consistent"` or `"frozen_at"`.
+    support_model: &'static str,
+    /// The frequency of `--frozen-at` [rad/s], else null.
+    frozen_at: Option<f64>,
+    total_mass: Option<f64>,
+    gravity: [Option<f64>; 3],
+    nodes: Vec<NodeOutput>,
+    support_forces: Vec<SupportForceOutput>,
+    constraint_reactions: Vec<ReactionOutput>,
+    condition: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct NodeOutput {
+    node: usize,
+    z: Option<f64>,
+    x: Option<f64>,
+    y: Option<f64>,
+    axial: Option<f64>,
+    theta_x: Option<f64>,
+    theta_y: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct SupportForceOutput {
+    support: usize,
+    node: usize,
+    sensor_node: usize,
+    fx: Option<f64>,
+    fy: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct ReactionOutput {
+    node: usize,
+    dof: &'static str,
+    value: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct ModalOutput {
+    speed: Option<f64>,
+    policy: &'static str,
+    modes: Vec<ModeOutput>,
+    overdamped: Vec<Option<f64>>,
+    stability: StabilityOutput,
+}
+
+#[derive(Serialize)]
+struct ModeOutput {
+    damped_frequency: Option<f64>,
+    natural_frequency: Option<f64>,
+    damping_ratio: Option<f64>,
+    log_dec: Option<f64>,
+    whirl: &'static str,
+    support_frequency: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct StabilityOutput {
+    max_real_part: Option<f64>,
+    stable: bool,
+    least_damped: Option<usize>,
+}
+
+#[derive(Serialize)]
+struct CampbellOutput {
+    speeds: Vec<Option<f64>>,
+    orders: Vec<Option<f64>>,
+    policy: &'static str,
+    branches: Vec<BranchOutput>,
+    critical_speeds: Vec<CriticalSpeedOutput>,
+    stability_threshold: Option<f64>,
+    stable: Vec<bool>,
+    max_real_part: Vec<Option<f64>>,
+}
+
+#[derive(Serialize)]
+struct BranchOutput {
+    whirl: &'static str,
+    damped_frequency: Vec<Option<f64>>,
+    log_dec: Vec<Option<f64>>,
+    damping_ratio: Vec<Option<f64>>,
+    whirl_per_speed: Vec<&'static str>,
+}
+
+#[derive(Serialize)]
+struct CriticalSpeedOutput {
+    branch: usize,
+    order: Option<f64>,
+    speed: Option<f64>,
+    frequency: Option<f64>,
+    whirl: &'static str,
+}
+
+fn static_output(rotor: &Rotor, frozen_at: Option<f64>, solution: &StaticSolution) -> StaticOutput {
+    let nodes = solution
+        .displacements
+        .iter()
+        .zip(rotor.node_positions())
+        .enumerate()
+        .map(|(node, (q, &z))| NodeOutput {
+            node,
+            z: json_number(z),
+            x: json_number(q[0]),
+            y: json_number(q[1]),
+            axial: json_number(q[2]),
+            theta_x: json_number(q[3]),
+            theta_y: json_number(q[4]),
+        })
+        .collect();
+    let support_forces = solution
+        .support_forces
+        .iter()
+        .zip(rotor.supports())
+        .enumerate()
+        .map(|(support, (f, at))| SupportForceOutput {
+            support,
+            node: at.node,
+            sensor_node: at.sensor_node,
+            fx: json_number(f[0]),
+            fy: json_number(f[1]),
+        })
+        .collect();
+    let constraint_reactions = solution
+        .constraint_reactions
+        .iter()
+        .map(|r| ReactionOutput {
+            node: r.node,
+            dof: r.dof.name(),
+            value: json_number(r.value),
+        })
+        .collect();
+    StaticOutput {
+        support_model: if frozen_at.is_some() {
+            "frozen_at"
+        } else {
+            "consistent"
+        },
+        frozen_at,
+        total_mass: json_number(rotor.total_mass()),
+        gravity: rotor.gravity().map(json_number),
+        nodes,
+        support_forces,
+        constraint_reactions,
+        condition: json_number(solution.condition),
+    }
+}
+
+fn modal_output(policy: Policy, solution: &ModalSolution) -> ModalOutput {
+    ModalOutput {
+        speed: json_number(solution.speed),
+        policy: policy.name(),
+        modes: solution
+            .modes
+            .iter()
+            .map(|m| ModeOutput {
+                damped_frequency: json_number(m.damped_frequency),
+                natural_frequency: json_number(m.natural_frequency),
+                damping_ratio: json_number(m.damping_ratio),
+                log_dec: json_number(m.log_dec),
+                whirl: m.whirl.name(),
+                support_frequency: m.support_frequency.and_then(json_number),
+            })
+            .collect(),
+        overdamped: json_numbers(&solution.overdamped),
+        stability: StabilityOutput {
+            max_real_part: json_number(solution.stability.max_real_part),
+            stable: solution.stability.stable,
+            least_damped: solution.stability.least_damped,
+        },
+    }
+}
+
+fn campbell_output(orders: &[f64], policy: Policy, diagram: &CampbellDiagram) -> CampbellOutput {
+    CampbellOutput {
+        speeds: json_numbers(&diagram.speeds),
+        orders: json_numbers(orders),
+        policy: policy.name(),
+        branches: diagram
+            .branches
+            .iter()
+            .map(|b| BranchOutput {
+                whirl: b.whirl.name(),
+                damped_frequency: json_numbers(&b.damped_frequency),
+                log_dec: json_numbers(&b.log_dec),
+                damping_ratio: json_numbers(&b.damping_ratio),
+                whirl_per_speed: b.whirl_per_speed.iter().map(|w| w.name()).collect(),
+            })
+            .collect(),
+        critical_speeds: diagram
+            .critical_speeds
+            .iter()
+            .map(|c| CriticalSpeedOutput {
+                branch: c.branch,
+                order: json_number(c.order),
+                speed: json_number(c.speed),
+                frequency: json_number(c.frequency),
+                whirl: c.whirl.name(),
+            })
+            .collect(),
+        stability_threshold: diagram.stability_threshold.and_then(json_number),
+        stable: diagram.stable.clone(),
+        max_real_part: json_numbers(&diagram.max_real_part),
+    }
+}
+
+// --- Running ----------------------------------------------------------------------------------
+
+/// Reads and builds the model; the message names the file.
+fn load(path: &Path) -> Result<Rotor, String> {
+    let describe = |e: rotordyn::Error| match e {
+        // Already names the path.
+        rotordyn::Error::Io { .. } => e.to_string(),
+        _ => format!("{}: {e}", path.display()),
+    };
+    ModelFile::from_path(path)
+        .and_then(|file| file.build())
+        .map_err(describe)
+}
+
+/// The result of one subcommand, as written to stdout.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum Output {
+    Static(StaticOutput),
+    Modal(ModalOutput),
+    Campbell(CampbellOutput),
+}
+
+/// Runs the command: its output, or the message of what went wrong.
+fn run(command: &Command) -> Result<Output, String> {
+    Ok(match command {
+        Command::Static { model, frozen_at } => {
+            let rotor = load(model)?;
+            let support_model = match frozen_at {
+                Some(frequency) => StaticSupportModel::FrozenAt {
+                    frequency: *frequency,
+                },
+                None => StaticSupportModel::Consistent,
+            };
+            let solution = Statics::new(&rotor)
+                .support_model(support_model)
+                .solve()
+                .map_err(|e| format!("static analysis of {}: {e}", model.display()))?;
+            Output::Static(static_output(&rotor, *frozen_at, &solution))
+        }
+        Command::Modal {
+            model,
+            speed,
+            modes,
+            policy,
+        } => {
+            let rotor = load(model)?;
+            let solution = Modal::new(&rotor)
+                .speed(*speed)
+                .modes(*modes)
+                .policy(policy.library())
+                .solve()
+                .map_err(|e| format!("modal analysis of {}: {e}", model.display()))?;
+            Output::Modal(modal_output(*policy, &solution))
+        }
+        Command::Campbell {
+            model,
+            speeds,
+            orders,
+            modes,
+            policy,
+        } => {
+            let rotor = load(model)?;
+            let diagram = Campbell::new(&rotor)
+                .speeds(speeds.0.clone())
+                .orders(orders)
+                .modes(*modes)
+                .policy(policy.library())
+                .solve()
+                .map_err(|e| format!("campbell analysis of {}: {e}", model.display()))?;
+            Output::Campbell(campbell_output(orders, *policy, &diagram))
+        }
+    })
+}
+
+/// Writes the output as pretty JSON and a newline to stdout.
+fn print(output: &Output) -> Result<(), String> {
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    serde_json::to_writer_pretty(&mut out, output)
+        .map_err(|e| format!("cannot write the results: {e}"))?;
+    writeln!(out)
+        .and_then(|()| out.flush())
+        .map_err(|e| format!("cannot write the results: {e}"))
+}
+
+fn main() -> ExitCode {
+    // Usage errors, --help and --version: clap prints and exits (2 for errors).
+    let cli = Cli::parse();
+    match run(&cli.command).and_then(|output| print(&output)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            // Nothing more to do if stderr is gone too.
+            let _ = writeln!(std::io::stderr(), "rotordyn: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
