@@ -212,9 +212,18 @@ fn degenerate_pairs_at_rest_split_into_continuous_branches() {
         .unwrap();
     for br in &diagram.branches {
         for w in br.damped_frequency.windows(2) {
-            assert!((w[1] - w[0]).abs() < 0.05 * w[0], "jump {} -> {}", w[0], w[1]);
+            assert!(
+                (w[1] - w[0]).abs() < 0.05 * w[0],
+                "jump {} -> {}",
+                w[0],
+                w[1]
+            );
         }
     }
     let whirls: Vec<Whirl> = diagram.branches.iter().map(|b| b.whirl).collect();
-    assert_eq!(whirls.iter().filter(|&&w| w == Whirl::Forward).count(), 2, "{whirls:?}");
+    assert_eq!(
+        whirls.iter().filter(|&&w| w == Whirl::Forward).count(),
+        2,
+        "{whirls:?}"
+    );
 }
