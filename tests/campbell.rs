@@ -1,9 +1,8 @@
 //! Campbell diagrams: branches against the spinning Rayleigh beam, critical speeds, tracking
 //! through crossings, stability thresholds.
 
-use crate::common::{assert_rel, steel};
+use crate::common::{assert_rel, rayleigh_shaft_coefficients, steel};
 use rotordyn::*;
-use std::f64::consts::PI;
 
 fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     (0..n)
@@ -16,18 +15,10 @@ fn rayleigh_shaft_branches_and_critical_speeds_match_the_closed_form() {
     // Pinned–pinned Rayleigh shaft: (ρA + ρIk²) ω² ∓ 2ρIk² Ω ω − EIk⁴ = 0, so the 1X
     // crossings are Ω = √(c/(a ∓ b)).
     let (l, d) = (0.5, 0.1);
-    let s = steel();
-    let sec = CircularSection::solid(d);
-    let (ra, ri, ei) = (
-        s.density * sec.area(),
-        s.density * sec.second_moment(),
-        s.youngs_modulus * sec.second_moment(),
-    );
-    let k = PI / l;
-    let (a, b, c) = (ra + ri * k * k, 2.0 * ri * k * k, ei * k.powi(4));
+    let (a, b, c) = rayleigh_shaft_coefficients(l, d);
     let rotor = RotorBuilder::new()
         .beam_theory(BeamTheory::Rayleigh)
-        .shaft(ShaftSegment::solid(l, d, &s).with_elements(20))
+        .shaft(ShaftSegment::solid(l, d, &steel()).with_elements(20))
         .pinned(0)
         .pinned(20)
         .build()

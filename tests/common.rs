@@ -18,3 +18,18 @@ pub fn assert_rel(a: f64, b: f64, tol: f64) {
 pub fn steel() -> Material {
     Material::new("steel", 7810.0, 211e9, ShearProperty::ShearModulus(81.2e9))
 }
+
+/// Coefficients (a, b, c) of the first-mode frequency equation of a pinned–pinned spinning
+/// Rayleigh shaft of length `l` and diameter `d` of [`steel`]:
+/// (ρA + ρIk²) ω² ∓ 2ρIk² Ω ω − EIk⁴ = a ω² ∓ b Ω ω − c = 0, k = π/l.
+pub fn rayleigh_shaft_coefficients(l: f64, d: f64) -> (f64, f64, f64) {
+    let s = steel();
+    let sec = rotordyn::CircularSection::solid(d);
+    let (ra, ri, ei) = (
+        s.density * sec.area(),
+        s.density * sec.second_moment(),
+        s.youngs_modulus * sec.second_moment(),
+    );
+    let k = std::f64::consts::PI / l;
+    (ra + ri * k * k, 2.0 * ri * k * k, ei * k.powi(4))
+}

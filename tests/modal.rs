@@ -1,7 +1,7 @@
 //! Modal analysis against closed forms: Euler–Bernoulli and Timoshenko beams, the spinning
 //! Rayleigh beam, a rigid rotor with gyroscopic split, and the AMB closed loop.
 
-use crate::common::{assert_rel, steel};
+use crate::common::{assert_rel, rayleigh_shaft_coefficients, steel};
 use num_complex::Complex64;
 use rotordyn::analysis::modal;
 use rotordyn::support::magnetic::Axis;
@@ -108,16 +108,8 @@ fn timoshenko_shaft_converges_to_the_frequency_equation() {
 #[test]
 fn spinning_rayleigh_shaft_splits_into_forward_and_backward() {
     let (l, d) = (0.5, 0.1);
-    let s = steel();
-    let sec = CircularSection::solid(d);
-    let (ra, ri, ei) = (
-        s.density * sec.area(),
-        s.density * sec.second_moment(),
-        s.youngs_modulus * sec.second_moment(),
-    );
-    let k = PI / l;
     // (ρA + ρIk²) ω² ∓ 2ρIk² Ω ω − EIk⁴ = 0.
-    let (a, b, c) = (ra + ri * k * k, 2.0 * ri * k * k, ei * k.powi(4));
+    let (a, b, c) = rayleigh_shaft_coefficients(l, d);
     let rotor = pinned_shaft(l, d, 40, BeamTheory::Rayleigh);
     let mut last = (0.0, f64::INFINITY);
     for speed in [2000.0, 5000.0, 10000.0] {
