@@ -476,3 +476,39 @@ fn shift_invert_solver_finds_the_same_lowest_modes() {
         .solve();
     assert!(frozen.is_ok());
 }
+
+#[test]
+fn axisymmetric_rotors_give_the_same_modes_through_complex_coordinates() {
+    // The isotropic rotor goes through the complex half-size problem; a 1e-9 anisotropy of one
+    // bearing forces the real solver. Both must agree, including the exact AMB states.
+    let build = |kyy: f64| {
+        let anisotropic = LinearBearing::constant(SupportCoefficients {
+            stiffness: [[2e7, 0.0], [0.0, kyy]],
+            damping: [[400.0, 0.0], [0.0, 400.0]],
+        })
+        .unwrap();
+        RotorBuilder::new()
+            .shaft(ShaftSegment::solid(0.2, 0.035, &steel()).with_elements(10))
+            .disk(5, Disk::paper())
+            .support(2, MagneticBearing::paper_table1(3.0).unwrap())
+            .support(8, MagneticBearing::paper_table1(3.0).unwrap())
+            .support(10, anisotropic)
+            .build()
+            .unwrap()
+    };
+    let (iso, aniso) = (build(2e7), build(2e7 * (1.0 + 1e-9)));
+    for speed in [0.0, 838.0] {
+        let a = Modal::new(&iso).speed(speed).modes(10).solve().unwrap();
+        let b = Modal::new(&aniso).speed(speed).modes(10).solve().unwrap();
+        assert_eq!(a.modes.len(), b.modes.len());
+        for (x, y) in a.modes.iter().zip(&b.modes) {
+            assert!((x.eigenvalue - y.eigenvalue).norm() < 1e-6 * x.eigenvalue.norm());
+            if speed > 0.0 {
+                assert_eq!(x.whirl, y.whirl);
+            }
+            assert!(modal::mac(&x.shape, &y.shape) > 0.999 || speed == 0.0);
+        }
+        assert_rel(a.stability.max_real_part, b.stability.max_real_part, 1e-6);
+        assert_eq!(a.overdamped.len(), b.overdamped.len());
+    }
+}

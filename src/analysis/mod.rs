@@ -1,6 +1,7 @@
 //! Analyses over a [`Rotor`](crate::Rotor): small structs configured by setters, solved by
 //! `solve()`, returning plain-data results.
 
+mod axisymmetric;
 pub mod campbell;
 pub mod modal;
 mod partial;

@@ -25,6 +25,7 @@
 //!
 //! **Frequency-dependent supports** (errata E6) follow a [`SupportPolicy`].
 
+use super::axisymmetric::Pairing;
 use super::partial::SparseLateralSystem;
 use super::system::{LateralSystem, SupportEvaluation, SupportTerms, support_terms};
 use crate::error::{Error, Result, finite, positive};
@@ -447,11 +448,28 @@ impl PreparedModal<'_> {
             }
         };
         let (a, scale) = system.scaled_state_matrix(speed, terms);
+        let n = self.free.len();
+        // Axisymmetric rotors: the complex problem of half the size (axisymmetric.rs).
+        if let Some((pairing, h)) =
+            Pairing::new(&self.free, terms).and_then(|p| p.reduce(&a).map(|h| (p, h)))
+        {
+            let eig = h.eigen().map_err(|e| Error::Numerical {
+                what: "complex state-space eigenproblem",
+                reason: format!("{e:?}"),
+            })?;
+            let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
+            let (values, mut vectors) = pairing.expand(&values, &eig.U().to_owned(), n);
+            for j in 0..vectors.ncols() {
+                for (i, d) in scale.iter().enumerate().take(n) {
+                    vectors[(i, j)] *= d;
+                }
+            }
+            return Ok(Eigenpairs { values, vectors });
+        }
         let eig = a.eigen().map_err(|e| Error::Numerical {
             what: "state-space eigenproblem",
             reason: format!("{e:?}"),
         })?;
-        let n = self.free.len();
         let s = eig.S().column_vector();
         let values: Vec<Complex64> = s.iter().copied().collect();
         let u = eig.U();
