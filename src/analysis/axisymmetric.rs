@@ -61,7 +61,7 @@ impl Pairing {
         }
         let mut offset = 2 * n;
         let axes = &terms.dynamics;
-        if axes.len() % 2 != 0 {
+        if !axes.len().is_multiple_of(2) {
             return None;
         }
         for pair in axes.chunks(2) {
