@@ -2,10 +2,12 @@
 #![warn(missing_docs)]
 
 pub mod analysis;
+pub mod damping;
 pub mod element;
 pub mod error;
 mod interp;
 mod linalg;
+pub mod load;
 pub mod material;
 pub mod model;
 #[cfg(feature = "serde")]
@@ -18,8 +20,12 @@ pub use analysis::{
     Campbell, CampbellDiagram, EigenSolver, Modal, ModalSolution, Mode, NodalLoad, StaticSolution,
     StaticSupportModel, Statics, SupportPolicy, UndampedModal, UndampedMode, Whirl,
 };
+pub use damping::{RayleighBasis, RayleighDamping};
 pub use element::{BeamTheory, Disk, PointMass, ShaftElement};
 pub use error::{Error, Result};
+pub use load::{
+    ThermalFrame, ThermalLoad, ThermalLoadModel, ThermalMoment, Unbalance, UnbalanceLoad,
+};
 pub use material::{Material, ShearProperty, TemperatureTable};
 pub use model::{
     Dof, DofSelection, GlobalMatrix, Location, Rotor, RotorBuilder, STANDARD_GRAVITY, ShaftSegment,
