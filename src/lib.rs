@@ -17,8 +17,9 @@ pub mod section;
 pub mod support;
 
 pub use analysis::{
-    Campbell, CampbellDiagram, EigenSolver, Modal, ModalSolution, Mode, NodalLoad, StaticSolution,
-    StaticSupportModel, Statics, SupportPolicy, UndampedModal, UndampedMode, Whirl,
+    Campbell, CampbellDiagram, EigenSolver, HarmonicResponse, Modal, ModalSolution, Mode,
+    NodalLoad, StaticSolution, StaticSupportModel, Statics, SupportPolicy, UndampedModal,
+    UndampedMode, Whirl,
 };
 pub use damping::{RayleighBasis, RayleighDamping};
 pub use element::{BeamTheory, Disk, PointMass, ShaftElement};

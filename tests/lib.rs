@@ -8,6 +8,7 @@ mod campbell;
 mod cli;
 mod common;
 mod elements;
+mod harmonic;
 mod loads;
 mod modal;
 #[cfg(feature = "serde")]

@@ -3,6 +3,7 @@
 
 mod axisymmetric;
 pub mod campbell;
+pub mod harmonic;
 pub mod modal;
 mod partial;
 pub mod statics;
@@ -10,6 +11,7 @@ mod system;
 pub mod undamped;
 
 pub use campbell::{Branch, Campbell, CampbellDiagram, CriticalSpeed};
+pub use harmonic::HarmonicResponse;
 pub use modal::{
     EigenSolver, Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, STABILITY_MARGIN,
     Stability, SupportPolicy, Whirl,

@@ -129,7 +129,7 @@ impl DofSelection {
     }
 
     /// The selected entries of a global vector.
-    pub fn restrict_vector(&self, global: &[f64]) -> Vec<f64> {
+    pub fn restrict_vector<T: Copy>(&self, global: &[T]) -> Vec<T> {
         self.global.iter().map(|&g| global[g]).collect()
     }
 
