@@ -116,6 +116,18 @@ pub enum Error {
         /// = -0.1: must be finite and > 0"` (entry indices from 0).
         message: String,
     },
+    /// A time integration that diverged: a non-finite value or growth past the bound.
+    #[error("time integration diverged at t = {time} s (step {step}): DOF {dof} reached {value:e}")]
+    Diverged {
+        /// Time reached \[s\].
+        time: f64,
+        /// Step reached (0: the initial state).
+        step: usize,
+        /// The first offending DOF.
+        dof: usize,
+        /// Its value.
+        value: f64,
+    },
     /// A file that cannot be read.
     #[error("cannot read {path}: {message}")]
     Io {

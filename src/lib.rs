@@ -5,6 +5,7 @@ pub mod analysis;
 pub mod damping;
 pub mod element;
 pub mod error;
+pub mod integrate;
 mod interp;
 mod linalg;
 pub mod load;
@@ -24,6 +25,7 @@ pub use analysis::{
 pub use damping::{RayleighBasis, RayleighDamping};
 pub use element::{BeamTheory, Disk, PointMass, ShaftElement};
 pub use error::{Error, Result};
+pub use integrate::{HarmonicLoad, Hook, Load, Newmark, NewmarkState, NoHook, Response};
 pub use load::{
     ThermalFrame, ThermalLoad, ThermalLoadModel, ThermalMoment, Unbalance, UnbalanceLoad,
 };

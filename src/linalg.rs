@@ -9,18 +9,23 @@
 
 use crate::error::{Error, Result};
 use crate::model::GlobalMatrix;
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::Lu;
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::sparse::linalg::lu::{LuRef, NumericLu, SymbolicLu, factorize_symbolic_lu};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{Col, ColMut};
+use faer::{Col, ColMut, Conj, Par};
 
 /// Condition-number estimate of the equilibrated matrix above which a system is singular.
 pub const SINGULAR_CONDITION: f64 = 1e14;
 
 /// A factored sparse square system `A x = b`.
+///
+/// Holds faer's low-level symbolic and numeric factors, so that a caller that solves many
+/// times can keep one workspace ([`SparseLu::solve_scratch`],
+/// [`SparseLu::solve_in_place_with`]) instead of allocating one per solve.
 #[derive(Debug)]
 pub(crate) struct SparseLu {
-    lu: Lu<usize, f64>,
+    symbolic: SymbolicLu<usize>,
+    numeric: NumericLu<usize, f64>,
     scale: Vec<f64>,
     condition: f64,
 }
@@ -62,9 +67,34 @@ impl SparseLu {
             condition,
             hint,
         };
-        let lu = scaled.sp_lu().map_err(|_| singular(f64::INFINITY))?;
+        let symbolic =
+            factorize_symbolic_lu(scaled.symbolic(), Default::default()).map_err(|e| {
+                Error::Numerical {
+                    what,
+                    reason: format!("{e:?}"),
+                }
+            })?;
+        let mut numeric = NumericLu::new();
+        let par = faer::get_global_parallelism();
+        let mut buffer = MemBuffer::try_new(
+            symbolic.factorize_numeric_lu_scratch::<f64>(par, Default::default()),
+        )
+        .map_err(|e| Error::Numerical {
+            what,
+            reason: format!("{e:?}"),
+        })?;
+        symbolic
+            .factorize_numeric_lu(
+                &mut numeric,
+                scaled.as_ref(),
+                par,
+                MemStack::new(&mut buffer),
+                Default::default(),
+            )
+            .map_err(|_| singular(f64::INFINITY))?;
         let mut this = Self {
-            lu,
+            symbolic,
+            numeric,
             scale,
             condition: 0.0,
         };
@@ -81,13 +111,35 @@ impl SparseLu {
         self.condition
     }
 
-    /// Solves `A x = b` in place (`rhs` holds `b` on entry, `x` on return).
+    fn lu(&self) -> LuRef<'_, usize, f64> {
+        LuRef::new_unchecked(&self.symbolic, &self.numeric)
+    }
+
+    /// Solves `A x = b` in place (`rhs` holds `b` on entry, `x` on return); allocates its
+    /// workspace. Repeated solves use [`SparseLu::solve_in_place_with`].
     pub(crate) fn solve_in_place(&self, rhs: &mut [f64]) {
+        let par = faer::get_global_parallelism();
+        let mut buffer = MemBuffer::new(self.solve_scratch(par));
+        self.solve_in_place_with(rhs, par, MemStack::new(&mut buffer));
+    }
+
+    /// Workspace of one [`SparseLu::solve_in_place_with`] with parallelism `par`.
+    pub(crate) fn solve_scratch(&self, par: Par) -> StackReq {
+        self.symbolic.solve_in_place_scratch::<f64>(1, par)
+    }
+
+    /// Solves `A x = b` in place in the workspace `stack` (at least
+    /// [`SparseLu::solve_scratch`] of the same `par`); does not allocate.
+    pub(crate) fn solve_in_place_with(&self, rhs: &mut [f64], par: Par, stack: &mut MemStack) {
         for (r, s) in rhs.iter_mut().zip(&self.scale) {
             *r *= s;
         }
-        self.lu
-            .solve_in_place(ColMut::from_slice_mut(rhs).as_mat_mut());
+        self.lu().solve_in_place_with_conj(
+            Conj::No,
+            ColMut::from_slice_mut(rhs).as_mat_mut(),
+            par,
+            stack,
+        );
         for (r, s) in rhs.iter_mut().zip(&self.scale) {
             *r *= s;
         }
@@ -95,17 +147,26 @@ impl SparseLu {
 
     /// Hager's estimate of ‖A⁻¹‖₁ of the equilibrated matrix.
     fn inverse_norm_1(&self, n: usize) -> f64 {
+        let par = faer::get_global_parallelism();
+        let mut buffer = MemBuffer::new(StackReq::or(
+            self.solve_scratch(par),
+            self.symbolic
+                .solve_transpose_in_place_scratch::<f64>(1, par),
+        ));
+        let stack = MemStack::new(&mut buffer);
         let mut x = Col::<f64>::from_fn(n, |_| 1.0 / n as f64);
         let mut estimate = 0.0;
         for _ in 0..5 {
             let mut y = x.clone();
-            self.lu.solve_in_place(y.as_mat_mut());
+            self.lu()
+                .solve_in_place_with_conj(Conj::No, y.as_mat_mut(), par, stack);
             estimate = y.iter().map(|v| v.abs()).sum::<f64>();
             if !estimate.is_finite() {
                 return f64::INFINITY;
             }
             let mut z = Col::<f64>::from_fn(n, |i| if y[i] >= 0.0 { 1.0 } else { -1.0 });
-            self.lu.solve_transpose_in_place(z.as_mat_mut());
+            self.lu()
+                .solve_transpose_in_place_with_conj(Conj::No, z.as_mat_mut(), par, stack);
             let (j, zmax) = z
                 .iter()
                 .map(|v| v.abs())

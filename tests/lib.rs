@@ -13,5 +13,6 @@ mod loads;
 mod modal;
 #[cfg(feature = "serde")]
 mod model_file;
+mod newmark;
 mod properties;
 mod statics;
