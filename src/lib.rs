@@ -14,6 +14,7 @@ pub mod model;
 #[cfg(feature = "serde")]
 pub mod model_file;
 pub mod paper;
+pub mod post;
 pub mod section;
 pub mod support;
 

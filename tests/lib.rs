@@ -14,5 +14,6 @@ mod modal;
 #[cfg(feature = "serde")]
 mod model_file;
 mod newmark;
+mod post;
 mod properties;
 mod statics;
