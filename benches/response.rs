@@ -6,9 +6,11 @@ use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
     let rotor = paper::rotor(3.0).unwrap();
-    let unbalance =
-        UnbalanceLoad::new(&rotor, vec![Unbalance::disk(paper::DISK_NODE, 4.8, 5e-5, 0.0)])
-            .unwrap();
+    let unbalance = UnbalanceLoad::new(
+        &rotor,
+        vec![Unbalance::disk(paper::DISK_NODE, 4.8, 5e-5, 0.0)],
+    )
+    .unwrap();
     let speeds: Vec<f64> = (1..=100).map(|i| 13.0 * i as f64).collect();
     let mut h = HarmonicResponse::new(&rotor).unwrap();
     c.bench_function("paper rotor unbalance sweep, 100 frequencies", |b| {

@@ -1,5 +1,5 @@
 //! Time integration of linear second-order systems `M a + C v + K x = f(t)`, independent of
-//! rotors: [`Newmark`] (the Newmark-β family, Newmark 1959; docs/newmark.md).
+//! rotors: [`Newmark`] (the Newmark-β family, Newmark 1959; docs/theory.md §9).
 //!
 //! # Scheme
 //!
