@@ -33,3 +33,20 @@ pub fn rayleigh_shaft_coefficients(l: f64, d: f64) -> (f64, f64, f64) {
     let k = std::f64::consts::PI / l;
     (ra + ri * k * k, 2.0 * ri * k * k, ei * k.powi(4))
 }
+
+/// A nearly rigid, light shaft 0.4 m long (E = 2e14 Pa, ρ = 10 kg/m³, 0.1 m diameter, 4
+/// elements) with `disk` at its centre (node 2) and `support()` at both ends (nodes 0 and 4).
+pub fn rigid_rotor<S: rotordyn::Support + 'static>(
+    disk: rotordyn::Disk,
+    support: impl Fn() -> S,
+) -> rotordyn::Rotor {
+    use rotordyn::{Material, RotorBuilder, ShaftSegment, ShearProperty};
+    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
+    RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
+        .disk(2, disk)
+        .support(0, support())
+        .support(4, support())
+        .build()
+        .unwrap()
+}

@@ -1,27 +1,15 @@
 //! Steady-state harmonic response against closed forms and an independent frequency-domain solve.
 
-use crate::common::assert_rel;
+use crate::common::{assert_rel, rigid_rotor};
 use num_complex::Complex64;
 use rotordyn::support::magnetic::Axis;
 use rotordyn::*;
-
-/// A nearly rigid light shaft 0.4 m long with a central disk on two supports.
-fn rigid<S: Support + 'static>(disk: Disk, support: impl Fn() -> S) -> Rotor {
-    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
-    RotorBuilder::new()
-        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
-        .disk(2, disk)
-        .support(0, support())
-        .support(4, support())
-        .build()
-        .unwrap()
-}
 
 #[test]
 fn central_unbalance_on_a_rigid_rotor_is_the_forced_oscillator() {
     // Bounce only: X = m e Ω² / (2k − M Ω² + 2jcΩ), Y = −jX (a forward circle).
     let (k, c) = (1e6, 800.0);
-    let rotor = rigid(Disk::new(10.0, 0.1, 0.2), || {
+    let rotor = rigid_rotor(Disk::new(10.0, 0.1, 0.2), || {
         LinearBearing::isotropic(k, c).unwrap()
     });
     let m = rotor.total_mass();
@@ -59,7 +47,7 @@ fn central_unbalance_on_a_rigid_rotor_is_the_forced_oscillator() {
 #[test]
 fn magnetic_bearings_enter_with_their_exact_impedance() {
     // Independent solve: (K − Ω² M + jΩ(−ΩG)) + Z(jΩ) at the bearing nodes, dense, nalgebra.
-    let rotor = rigid(Disk::new(40.0, 0.5, 1.0), || {
+    let rotor = rigid_rotor(Disk::new(40.0, 0.5, 1.0), || {
         MagneticBearing::paper_table1(3.0).unwrap()
     });
     let amb = MagneticBearing::paper_table1(3.0).unwrap();
@@ -104,7 +92,7 @@ fn magnetic_bearings_enter_with_their_exact_impedance() {
 
 #[test]
 fn invalid_harmonic_inputs_are_errors() {
-    let rotor = rigid(Disk::new(10.0, 0.1, 0.2), || {
+    let rotor = rigid_rotor(Disk::new(10.0, 0.1, 0.2), || {
         MagneticBearing::paper_table1(3.0).unwrap()
     });
     let mut h = HarmonicResponse::new(&rotor).unwrap();
@@ -119,7 +107,7 @@ fn invalid_harmonic_inputs_are_errors() {
     assert!(h.solve(100.0, &nan).is_err());
     assert!(h.solve(f64::INFINITY, &zero).is_err());
     // An undamped resonance is singular.
-    let undamped = rigid(Disk::new(10.0, 0.1, 0.2), || {
+    let undamped = rigid_rotor(Disk::new(10.0, 0.1, 0.2), || {
         LinearBearing::isotropic(1e6, 0.0).unwrap()
     });
     let w = (2e6 / undamped.total_mass()).sqrt();

@@ -1,7 +1,7 @@
 //! Modal analysis against closed forms: Euler–Bernoulli and Timoshenko beams, the spinning
 //! Rayleigh beam, a rigid rotor with gyroscopic split, and the AMB closed loop.
 
-use crate::common::{assert_rel, rayleigh_shaft_coefficients, steel};
+use crate::common::{assert_rel, rayleigh_shaft_coefficients, rigid_rotor, steel};
 use num_complex::Complex64;
 use rotordyn::analysis::modal;
 use rotordyn::support::magnetic::Axis;
@@ -123,18 +123,6 @@ fn spinning_rayleigh_shaft_splits_into_forward_and_backward() {
         assert!(hi.damped_frequency > last.0 && lo.damped_frequency < last.1);
         last = (hi.damped_frequency, lo.damped_frequency);
     }
-}
-
-/// A nearly rigid, light shaft with a central disk on two supports 0.4 m apart.
-fn rigid_rotor<S: Support + 'static>(disk: Disk, support: impl Fn() -> S) -> Rotor {
-    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
-    RotorBuilder::new()
-        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
-        .disk(2, disk)
-        .support(0, support())
-        .support(4, support())
-        .build()
-        .unwrap()
 }
 
 /// Total mass, transverse and polar inertia about the centre of [`rigid_rotor`].

@@ -75,17 +75,7 @@ impl<'a> HarmonicResponse<'a> {
     /// # Errors
     /// A matrix of the wrong size.
     pub fn damping(mut self, c: &GlobalMatrix) -> Result<Self> {
-        if c.nrows() != self.rotor.n_dofs() || c.ncols() != self.rotor.n_dofs() {
-            return Err(Error::Numerical {
-                what: "damping matrix",
-                reason: format!(
-                    "is {}x{}, the rotor has {} DOFs",
-                    c.nrows(),
-                    c.ncols(),
-                    self.rotor.n_dofs()
-                ),
-            });
-        }
+        self.rotor.check_global_matrix("damping matrix", c)?;
         self.c = Some(self.free.restrict_matrix(c)?);
         self.symbolic = None;
         Ok(self)

@@ -97,17 +97,7 @@ impl LateralSystem {
         let minv_g = &minv * dense(&rotor.gyroscopic_matrix()?)?;
         let minv_c = match damping {
             Some(c) => {
-                if c.nrows() != rotor.n_dofs() || c.ncols() != rotor.n_dofs() {
-                    return Err(Error::Numerical {
-                        what: "damping matrix",
-                        reason: format!(
-                            "is {}x{}, the rotor has {} DOFs",
-                            c.nrows(),
-                            c.ncols(),
-                            rotor.n_dofs()
-                        ),
-                    });
-                }
+                rotor.check_global_matrix("damping matrix", c)?;
                 &minv * dense(c)?
             }
             None => Mat::zeros(free.len(), free.len()),

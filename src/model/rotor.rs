@@ -176,4 +176,27 @@ impl Rotor {
     pub fn free_dofs(&self) -> DofSelection {
         DofSelection::from_predicate(self.n_dofs(), |i| !self.is_constrained(i))
     }
+
+    /// Checks that `c` is a global matrix of this rotor (5 DOFs per node, square).
+    ///
+    /// # Errors
+    /// [`Error::Numerical`](crate::Error::Numerical) naming the sizes.
+    pub fn check_global_matrix(
+        &self,
+        what: &'static str,
+        c: &super::GlobalMatrix,
+    ) -> crate::Result<()> {
+        if c.nrows() != self.n_dofs() || c.ncols() != self.n_dofs() {
+            return Err(crate::Error::Numerical {
+                what,
+                reason: format!(
+                    "is {}x{}, the rotor has {} DOFs",
+                    c.nrows(),
+                    c.ncols(),
+                    self.n_dofs()
+                ),
+            });
+        }
+        Ok(())
+    }
 }
