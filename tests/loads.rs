@@ -176,8 +176,7 @@ fn rotor_fixed_bow_turns_with_the_shaft() {
     assert!(stat.iter().all(|v| *v == 0.0));
     let speed = 300.0;
     // At t = 0 the load is the stator-fixed one of the same moments.
-    let mut f0 = vec![0.0; rotor.n_dofs()];
-    fixed.add_at(&rotor, speed, 0.0, &mut f0);
+    let f0: Vec<f64> = harm.iter().map(|h| h.re).collect();
     let reference = fixed.vector(&rotor);
     for (a, b) in f0.iter().zip(&reference) {
         assert!((a - b).abs() < 1e-12 * (1.0 + b.abs()));

@@ -130,7 +130,8 @@ impl ThermalLoad {
     }
 
     /// Splits the load into a static part and a 1X complex amplitude `F` (`f(t) = Re(F e^{jΩt})`):
-    /// stator-fixed loads are static, rotor-fixed ones harmonic.
+    /// stator-fixed loads are static, rotor-fixed ones harmonic. Compute this once and evaluate
+    /// `f(t)` from it in a time loop.
     pub fn static_and_harmonic(&self, rotor: &Rotor) -> (Vec<f64>, Vec<Complex64>) {
         let f0 = self.vector(rotor);
         match self.frame {
@@ -145,15 +146,6 @@ impl ThermalLoad {
                     .collect();
                 (vec![0.0; rotor.n_dofs()], h)
             }
-        }
-    }
-
-    /// Adds the load at time `t` \[s\] and spin `speed` \[rad/s\] to `f` (global numbering).
-    pub fn add_at(&self, rotor: &Rotor, speed: f64, t: f64, f: &mut [f64]) {
-        let (static_part, harmonic) = self.static_and_harmonic(rotor);
-        let e = Complex64::from_polar(1.0, speed * t);
-        for ((fi, s), h) in f.iter_mut().zip(&static_part).zip(&harmonic) {
-            *fi += s + (h * e).re;
         }
     }
 
