@@ -20,13 +20,15 @@ pub mod support;
 
 pub use analysis::{
     Campbell, CampbellDiagram, EigenSolver, HarmonicResponse, Modal, ModalSolution, Mode,
-    NodalLoad, StaticSolution, StaticSupportModel, Statics, SupportPolicy, UndampedModal,
-    UndampedMode, Whirl,
+    NodalLoad, StaticSolution, StaticSupportModel, Statics, SupportDynamics, SupportPolicy,
+    TimeHistory, TimeResponse, TransientStart, UndampedModal, UndampedMode, Whirl,
 };
 pub use damping::{RayleighBasis, RayleighDamping};
 pub use element::{BeamTheory, Disk, PointMass, ShaftElement};
 pub use error::{Error, Result};
-pub use integrate::{HarmonicLoad, Hook, Load, Newmark, NewmarkState, NoHook, Response};
+pub use integrate::{
+    HarmonicLoad, Hook, Load, Newmark, NewmarkState, NoHook, Response, StateHistory, Trapezoidal,
+};
 pub use load::{
     ThermalFrame, ThermalLoad, ThermalLoadModel, ThermalMoment, Unbalance, UnbalanceLoad,
 };

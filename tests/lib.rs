@@ -17,3 +17,5 @@ mod newmark;
 mod post;
 mod properties;
 mod statics;
+mod transient;
+mod trapezoidal;

@@ -1,5 +1,5 @@
 //! Analyses over a [`Rotor`](crate::Rotor): small structs configured by setters, solved by
-//! `solve()`, returning plain-data results.
+//! `solve()` (or `run()`), returning plain-data results.
 
 mod axisymmetric;
 pub mod campbell;
@@ -8,6 +8,7 @@ pub mod modal;
 mod partial;
 pub mod statics;
 mod system;
+pub mod transient;
 pub mod undamped;
 
 pub use campbell::{Branch, Campbell, CampbellDiagram, CriticalSpeed};
@@ -17,4 +18,5 @@ pub use modal::{
     Stability, SupportPolicy, Whirl,
 };
 pub use statics::{ConstraintReaction, NodalLoad, StaticSolution, StaticSupportModel, Statics};
+pub use transient::{SupportDynamics, TimeHistory, TimeResponse, TransientStart};
 pub use undamped::{UndampedModal, UndampedMode};

@@ -92,6 +92,7 @@ pub struct StaticSolution {
 pub struct Statics<'a> {
     rotor: &'a Rotor,
     loads: Vec<NodalLoad>,
+    vectors: Vec<Vec<f64>>,
     support_model: StaticSupportModel,
     gravity: bool,
 }
@@ -102,6 +103,7 @@ impl<'a> Statics<'a> {
         Self {
             rotor,
             loads: Vec::new(),
+            vectors: Vec::new(),
             support_model: StaticSupportModel::Consistent,
             gravity: true,
         }
@@ -110,6 +112,13 @@ impl<'a> Statics<'a> {
     /// Adds a nodal load.
     pub fn load(mut self, load: NodalLoad) -> Self {
         self.loads.push(load);
+        self
+    }
+
+    /// Adds a load vector in global numbering, e.g. a thermal load
+    /// ([`ThermalLoad::vector`](crate::ThermalLoad::vector)).
+    pub fn load_vector_term(mut self, f: Vec<f64>) -> Self {
+        self.vectors.push(f);
         self
     }
 
@@ -128,7 +137,8 @@ impl<'a> Statics<'a> {
     /// The load vector Q_weight + Q_user, global numbering.
     ///
     /// # Errors
-    /// [`Error::NodeOutOfRange`] or [`Error::InvalidParameter`] for a bad nodal load.
+    /// [`Error::NodeOutOfRange`] or [`Error::InvalidParameter`] for a bad nodal load, a load
+    /// vector of the wrong length or with a non-finite entry.
     pub fn load_vector(&self) -> Result<Vec<f64>> {
         let rotor = self.rotor;
         let mut f = if self.gravity {
@@ -146,6 +156,18 @@ impl<'a> Statics<'a> {
             }
             for (d, v) in l.load.iter().enumerate() {
                 f[DOF_PER_NODE * l.node + d] += finite(format!("static load {i}[{d}]"), *v)?;
+            }
+        }
+        for (k, v) in self.vectors.iter().enumerate() {
+            if v.len() != f.len() {
+                return Err(Error::InvalidParameter {
+                    field: format!("static load vector {k}: length"),
+                    value: v.len() as f64,
+                    reason: "must equal the number of DOFs",
+                });
+            }
+            for (i, (fi, vi)) in f.iter_mut().zip(v).enumerate() {
+                *fi += finite(format!("static load vector {k}[{i}]"), *vi)?;
             }
         }
         Ok(f)

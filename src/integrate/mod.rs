@@ -1,5 +1,8 @@
-//! Time integration of linear second-order systems `M a + C v + K x = f(t)`, independent of
-//! rotors: [`Newmark`] (the Newmark-β family, Newmark 1959; docs/theory.md §9).
+//! Time integration, independent of rotors (docs/theory.md §9): [`Newmark`] (the Newmark-β
+//! family, Newmark 1959) for second-order systems `M a + C v + K x = f(t)`, and
+//! [`Trapezoidal`] (the trapezoidal rule) for first-order descriptor systems
+//! `E ẏ = A y + f(t)`, its first-order counterpart. [`TimeResponse`](crate::TimeResponse)
+//! uses both for rotors. The rest of this page documents Newmark.
 //!
 //! # Scheme
 //!
@@ -53,5 +56,127 @@
 //! stability is conditional, governed by the stiffness the hook represents.
 
 mod newmark;
+mod trapezoidal;
 
 pub use newmark::{HarmonicLoad, Hook, Load, Newmark, NewmarkState, NoHook, Response};
+pub use trapezoidal::{StateHistory, Trapezoidal, TrapezoidalState};
+
+use crate::error::{Error, Result};
+use crate::linalg::SparseLu;
+use crate::model::GlobalMatrix;
+use faer::sparse::{SparseColMat, Triplet};
+use num_complex::Complex64;
+
+/// Rejects a vector of the wrong length or with a non-finite entry.
+fn check_vector(what: &str, x: &[f64], n: usize) -> Result<()> {
+    if x.len() != n {
+        return Err(Error::InvalidParameter {
+            field: format!("{what}: length"),
+            value: x.len() as f64,
+            reason: "must equal the number of DOFs",
+        });
+    }
+    if let Some((i, &v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return Err(Error::InvalidParameter {
+            field: format!("{what}: DOF {i}"),
+            value: v,
+            reason: "must be finite",
+        });
+    }
+    Ok(())
+}
+
+/// Solves `(Σ s_k A_k) X = f_c − i f_s` for the complex amplitude `X` of the steady state under
+/// a [`HarmonicLoad`], in the real equivalent form `[A −B; B A] [Xr; Xi] = [f_c; −f_s]` with
+/// `A + iB = Σ s_k A_k`; returns `(Re X, Im X)`.
+fn harmonic_solve(
+    terms: &[(Complex64, &GlobalMatrix)],
+    load: &HarmonicLoad,
+    what: &'static str,
+) -> Result<(Vec<f64>, Vec<f64>)> {
+    let n = terms.first().map_or(0, |(_, a)| a.nrows());
+    check_vector(&format!("{what}: cosine load"), &load.cos, n)?;
+    check_vector(&format!("{what}: sine load"), &load.sin, n)?;
+    let mut t = Vec::new();
+    for &(s, a) in terms {
+        for j in 0..n {
+            for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
+                let (re, im) = (s.re * v, s.im * v);
+                t.push(Triplet::new(i, j, re));
+                t.push(Triplet::new(i + n, j + n, re));
+                t.push(Triplet::new(i, j + n, -im));
+                t.push(Triplet::new(i + n, j, im));
+            }
+        }
+    }
+    let big =
+        SparseColMat::try_new_from_triplets(2 * n, 2 * n, &t).map_err(|e| Error::Numerical {
+            what,
+            reason: format!("{e:?}"),
+        })?;
+    let mut big = big;
+    let (rows, cols) = ruiz_equilibrate(&mut big);
+    let lu = SparseLu::new(&big, what, "undamped resonance at the load frequency")?;
+    let mut x: Vec<f64> = load
+        .cos
+        .iter()
+        .copied()
+        .chain(load.sin.iter().map(|s| -s))
+        .zip(&rows)
+        .map(|(f, r)| f * r)
+        .collect();
+    lu.solve_in_place(&mut x);
+    x.iter_mut().zip(&cols).for_each(|(v, c)| *v *= c);
+    let im = x.split_off(n);
+    Ok((x, im))
+}
+
+/// Scales `a` in place to `R a S` with every row and column of largest magnitude ≈ 1 (Ruiz 2001:
+/// repeated division by the square roots of the row and column maxima), returning `(R, S)`.
+/// States of very different units (displacements, velocities, controller states) otherwise
+/// make the factorization look singular.
+fn ruiz_equilibrate(a: &mut GlobalMatrix) -> (Vec<f64>, Vec<f64>) {
+    let n = a.nrows();
+    let (mut rows, mut cols) = (vec![1.0; n], vec![1.0; n]);
+    for _ in 0..20 {
+        let mut row_max = vec![0.0f64; n];
+        let mut col_max = vec![0.0f64; n];
+        for (j, col) in col_max.iter_mut().enumerate() {
+            for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
+                row_max[i] = row_max[i].max(v.abs());
+                *col = col.max(v.abs());
+            }
+        }
+        let factor = |m: f64| {
+            if m > 0.0 && m.is_finite() {
+                1.0 / m.sqrt()
+            } else {
+                1.0
+            }
+        };
+        let r: Vec<f64> = row_max.into_iter().map(factor).collect();
+        let c: Vec<f64> = col_max.into_iter().map(factor).collect();
+        if r.iter().chain(&c).all(|s| (s - 1.0).abs() < 1e-3) {
+            break;
+        }
+        scale_rows(a, &r);
+        for (j, &cj) in c.iter().enumerate() {
+            a.val_of_col_mut(j).iter_mut().for_each(|v| *v *= cj);
+        }
+        rows.iter_mut().zip(&r).for_each(|(s, f)| *s *= f);
+        cols.iter_mut().zip(&c).for_each(|(s, f)| *s *= f);
+    }
+    (rows, cols)
+}
+
+/// `a ← diag(r) a`.
+fn scale_rows(a: &mut GlobalMatrix, r: &[f64]) {
+    for j in 0..a.ncols() {
+        let (symbolic, values) = a.parts_mut();
+        let rows = symbolic.row_idx_of_col_raw(j);
+        let range = symbolic.col_range(j);
+        for (&i, v) in rows.iter().zip(&mut values[range]) {
+            *v *= r[i];
+        }
+    }
+}

@@ -153,3 +153,20 @@ pub(crate) fn sparse_from_triplets(
         reason: format!("{e:?}"),
     })
 }
+
+/// `Σ s_k A_k` of square sparse matrices of order `n`.
+pub(crate) fn linear_combination(
+    n: usize,
+    terms: &[(f64, &SparseColMat<usize, f64>)],
+) -> Result<SparseColMat<usize, f64>> {
+    let nnz = terms.iter().map(|(_, a)| a.compute_nnz()).sum();
+    let mut t = Vec::with_capacity(nnz);
+    for &(s, a) in terms {
+        for j in 0..a.ncols() {
+            for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
+                t.push(Triplet::new(i, j, s * v));
+            }
+        }
+    }
+    sparse_from_triplets(n, &t)
+}

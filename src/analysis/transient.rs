@@ -1,0 +1,690 @@
+//! Time response of a rotor at constant spin: Eq. 17 integrated in time (docs/theory.md §9).
+//!
+//! The model is linear, so the response is split exactly into a static part and a dynamic part,
+//!
+//! ```text
+//! q(t) = q_s + q_d(t),    K_s q_s = Q_static,    Eq. 17 for q_d under the time-varying loads
+//! ```
+//!
+//! - **Static loads** (gravity, stator-fixed thermal bending moments) give `q_s`, solved by
+//!   [`Statics`] with a selectable [`StaticSupportModel`] (errata E13):
+//!   [`Consistent`](StaticSupportModel::Consistent) (default: integral action holds the
+//!   bearing sensors at zero, the coils carry the load) or the paper's
+//!   [`FrozenAt`](StaticSupportModel::FrozenAt) `K_amb(Ω)`, which sags by `W / K_amb`.
+//! - **Time-varying loads** (unbalance, Eq. 13; a rotor-fixed thermal bow, errata E11; any
+//!   user load `f(t)`) drive `q_d`, integrated from rest or from the synchronous steady state,
+//!   with one of two treatments of the supports ([`SupportDynamics`]):
+//!   - [`Frozen`](SupportDynamics::Frozen), the paper's: every support as its coefficients
+//!     `K(Ω)`, `C(Ω)` at the spin speed, a second-order system
+//!     `M q̈ + (C + C_s(Ω) − Ω G) q̇ + (K + K_s(Ω)) q = f(t)` integrated by [`Newmark`]
+//!     (average acceleration). Exact for the synchronous steady state (errata E6), not for
+//!     transients, whose frequencies are not Ω.
+//!   - [`Exact`](SupportDynamics::Exact): supports with internal dynamics (magnetic bearings:
+//!     controller, amplifier and delay states) coupled as extra states, the first-order system
+//!     `E ẏ = A y + f(t)` with `y = [q, q̇, z]` of [`Modal`](crate::Modal)'s exact policy,
+//!     integrated by the [`Trapezoidal`] rule (Newmark average acceleration's first-order
+//!     counterpart: both are exact at `ω_h = (2/Δt) tan(ωΔt/2)`). Other supports enter at
+//!     their coefficients at Ω.
+//!
+//! The time step defaults to the paper's `Δt = 2π / (1024 Ω)`. Only the free lateral DOFs are
+//! integrated (axial motion is decoupled).
+
+use super::statics::{StaticSupportModel, Statics};
+use super::system::{SupportEvaluation, support_terms};
+use crate::error::{Error, Result, finite, non_negative, positive};
+use crate::integrate::{HarmonicLoad, Load, Newmark, NewmarkState, NoHook};
+use crate::integrate::{Trapezoidal, TrapezoidalState};
+use crate::load::{ThermalLoad, UnbalanceLoad};
+use crate::model::dof::{linear_combination, sparse_from_triplets};
+use crate::model::{DOF_PER_NODE, Dof, DofSelection, GlobalMatrix, Rotor};
+use crate::post::{Orbit, Spectrum, Window};
+use faer::sparse::Triplet;
+use num_complex::Complex64;
+use std::f64::consts::TAU;
+
+/// How supports enter the time integration of [`TimeResponse`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SupportDynamics {
+    /// Coefficients `K(Ω)`, `C(Ω)` frozen at the spin speed (the paper's treatment), integrated
+    /// by Newmark-β.
+    Frozen,
+    /// Internal support dynamics (the exact AMB closed loop, errata E14) as extra states,
+    /// integrated by the trapezoidal rule. The default.
+    #[default]
+    Exact,
+}
+
+/// Initial state of the dynamic part `q_d` of a [`TimeResponse`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TransientStart {
+    /// At rest on the static state: the time-varying loads switch on at t = 0 and excite a
+    /// transient. The default (the paper's).
+    #[default]
+    Rest,
+    /// On the synchronous steady state of the discrete scheme under the built-in harmonic loads
+    /// (unbalance, rotor-fixed bow): no transient from them.
+    SteadyState,
+}
+
+/// Time response of a rotor at constant spin speed, built up by setters; see the
+/// [module docs](self) for the model.
+///
+/// ```
+/// # use rotordyn::*;
+/// use rotordyn::analysis::SupportDynamics;
+/// let steel = Material::paper_steel();
+/// let rotor = RotorBuilder::new()
+///     .shaft(ShaftSegment::solid(0.6, 0.04, &steel).with_elements(6))
+///     .disk(3, Disk::new(10.0, 0.05, 0.1))
+///     .support(0, LinearBearing::isotropic(1e7, 500.0)?)
+///     .support(6, LinearBearing::isotropic(1e7, 500.0)?)
+///     .build()?;
+/// let unbalance = UnbalanceLoad::new(&rotor, vec![Unbalance::disk(3, 10.0, 1e-5, 0.0)])?;
+/// let history = TimeResponse::new(&rotor, 300.0)
+///     .unbalance(unbalance)
+///     .support_dynamics(SupportDynamics::Frozen)
+///     .revolutions(20.0)
+///     .discard_revolutions(10.0)
+///     .output_nodes(vec![3])
+///     .run()?;
+/// let orbit = history.orbit(3)?;
+/// assert!(orbit.centre[1] < 0.0); // gravity sag
+/// # Ok::<(), rotordyn::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct TimeResponse<'a> {
+    rotor: &'a Rotor,
+    speed: f64,
+    dynamics: SupportDynamics,
+    static_model: StaticSupportModel,
+    gravity: bool,
+    damping: Option<GlobalMatrix>,
+    unbalance: Option<UnbalanceLoad>,
+    thermal: Option<ThermalLoad>,
+    steps_per_revolution: usize,
+    time_step: Option<f64>,
+    revolutions: f64,
+    discard: f64,
+    decimation: usize,
+    nodes: Option<Vec<usize>>,
+    start: TransientStart,
+    bound: f64,
+}
+
+/// Result of [`TimeResponse::run`]: lateral displacement histories at the output nodes, plain
+/// data (the static part included).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeHistory {
+    /// Spin speed Ω \[rad/s\].
+    pub speed: f64,
+    /// Sampling interval of the histories (time step × decimation) \[s\].
+    pub sample_interval: f64,
+    /// Times of the samples \[s\], from the end of the discarded transient.
+    pub times: Vec<f64>,
+    /// The output nodes, in the order of the histories.
+    pub nodes: Vec<usize>,
+    /// `x[k][i]`: displacement x \[m\] of node `nodes[k]` at `times[i]`.
+    pub x: Vec<Vec<f64>>,
+    /// `y[k][i]`: displacement y \[m\], indexed as `x`.
+    pub y: Vec<Vec<f64>>,
+    /// Static part `(x, y)` \[m\] of each output node.
+    pub static_displacement: Vec<[f64; 2]>,
+}
+
+impl TimeHistory {
+    fn index(&self, node: usize) -> Result<usize> {
+        self.nodes
+            .iter()
+            .position(|&n| n == node)
+            .ok_or(Error::InvalidParameter {
+                field: "time history: node".into(),
+                value: node as f64,
+                reason: "is not an output node of the time response",
+            })
+    }
+
+    /// The history of `dof` (x or y) at `node` \[m\].
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a node that is not an output node or a DOF other than
+    /// x and y.
+    pub fn samples(&self, node: usize, dof: Dof) -> Result<&[f64]> {
+        let k = self.index(node)?;
+        match dof {
+            Dof::X => Ok(&self.x[k]),
+            Dof::Y => Ok(&self.y[k]),
+            _ => Err(Error::InvalidParameter {
+                field: format!("time history: DOF {}", dof.name()),
+                value: dof.offset() as f64,
+                reason: "only x and y are recorded",
+            }),
+        }
+    }
+
+    /// The orbit at `node`.
+    ///
+    /// # Errors
+    /// As [`TimeHistory::samples`] and [`Orbit::from_samples`].
+    pub fn orbit(&self, node: usize) -> Result<Orbit> {
+        let k = self.index(node)?;
+        Orbit::from_samples(&self.x[k], &self.y[k])
+    }
+
+    /// The amplitude spectrum of `dof` (x or y) at `node`.
+    ///
+    /// # Errors
+    /// As [`TimeHistory::samples`] and [`Spectrum::of`].
+    pub fn spectrum(&self, node: usize, dof: Dof, window: Window) -> Result<Spectrum> {
+        Spectrum::of(self.samples(node, dof)?, self.sample_interval, window)
+    }
+}
+
+impl<'a> TimeResponse<'a> {
+    /// The response of `rotor` at spin `speed` \[rad/s\] (about +z; negative about −z) with
+    /// the defaults: gravity on, no other load, [`SupportDynamics::Exact`],
+    /// [`StaticSupportModel::Consistent`], 1024 steps per revolution, 100 revolutions, none
+    /// discarded, every node recorded at every step, start at rest, divergence bound 1 m.
+    pub fn new(rotor: &'a Rotor, speed: f64) -> Self {
+        Self {
+            rotor,
+            speed,
+            dynamics: SupportDynamics::Exact,
+            static_model: StaticSupportModel::Consistent,
+            gravity: true,
+            damping: None,
+            unbalance: None,
+            thermal: None,
+            steps_per_revolution: 1024,
+            time_step: None,
+            revolutions: 100.0,
+            discard: 0.0,
+            decimation: 1,
+            nodes: None,
+            start: TransientStart::Rest,
+            bound: 1.0,
+        }
+    }
+
+    /// How supports enter the integration (default [`SupportDynamics::Exact`]).
+    pub fn support_dynamics(mut self, dynamics: SupportDynamics) -> Self {
+        self.dynamics = dynamics;
+        self
+    }
+
+    /// How supports carry the static loads (default [`StaticSupportModel::Consistent`]).
+    pub fn static_support_model(mut self, model: StaticSupportModel) -> Self {
+        self.static_model = model;
+        self
+    }
+
+    /// Includes (default) or omits the model's gravity.
+    pub fn gravity(mut self, on: bool) -> Self {
+        self.gravity = on;
+        self
+    }
+
+    /// An extra global damping matrix C, e.g. [`RayleighDamping`](crate::RayleighDamping).
+    /// Its size is checked by [`TimeResponse::run`].
+    pub fn damping(mut self, c: GlobalMatrix) -> Self {
+        self.damping = Some(c);
+        self
+    }
+
+    /// Unbalance forces (Eq. 13) at the spin speed.
+    pub fn unbalance(mut self, unbalance: UnbalanceLoad) -> Self {
+        self.unbalance = Some(unbalance);
+        self
+    }
+
+    /// Thermal bending loads: static if stator-fixed, 1X if rotor-fixed (errata E11).
+    pub fn thermal(mut self, thermal: ThermalLoad) -> Self {
+        self.thermal = Some(thermal);
+        self
+    }
+
+    /// Steps per revolution (default 1024, the paper's `Δt = 2π/(1024 Ω)`); must be ≥ 1.
+    pub fn steps_per_revolution(mut self, n: usize) -> Self {
+        self.steps_per_revolution = n;
+        self
+    }
+
+    /// An explicit time step \[s\] instead of [`TimeResponse::steps_per_revolution`]; must be
+    /// finite and > 0.
+    pub fn time_step(mut self, dt: f64) -> Self {
+        self.time_step = Some(dt);
+        self
+    }
+
+    /// Duration in revolutions of the spin (default 100); must be finite and > 0.
+    pub fn revolutions(mut self, n: f64) -> Self {
+        self.revolutions = n;
+        self
+    }
+
+    /// Revolutions of transient discarded from the recorded history (default 0); must be ≥ 0
+    /// and less than the duration.
+    pub fn discard_revolutions(mut self, n: f64) -> Self {
+        self.discard = n;
+        self
+    }
+
+    /// Records every `n`-th step (default 1); must be ≥ 1.
+    pub fn decimation(mut self, n: usize) -> Self {
+        self.decimation = n;
+        self
+    }
+
+    /// The recorded nodes (default all).
+    pub fn output_nodes(mut self, nodes: Vec<usize>) -> Self {
+        self.nodes = Some(nodes);
+        self
+    }
+
+    /// Initial state of the dynamic part (default [`TransientStart::Rest`]).
+    pub fn start(mut self, start: TransientStart) -> Self {
+        self.start = start;
+        self
+    }
+
+    /// Bound \[m\] on every lateral displacement of the dynamic part; past it the run stops with
+    /// [`Error::Diverged`] (default 1 m; `f64::INFINITY` for finiteness only).
+    pub fn divergence_bound(mut self, x_max: f64) -> Self {
+        self.bound = x_max;
+        self
+    }
+
+    /// The time step Δt \[s\] in use.
+    ///
+    /// # Errors
+    /// An explicit step that is not finite and positive; without one, a zero or non-finite
+    /// speed or zero steps per revolution.
+    pub fn step_size(&self) -> Result<f64> {
+        match self.time_step {
+            Some(dt) => positive("time response: time step", dt),
+            None => {
+                if self.steps_per_revolution == 0 {
+                    return Err(Error::InvalidParameter {
+                        field: "time response: steps per revolution".into(),
+                        value: 0.0,
+                        reason: "must be >= 1",
+                    });
+                }
+                let w = positive("time response: |speed|", self.speed.abs())?;
+                Ok(TAU / (self.steps_per_revolution as f64 * w))
+            }
+        }
+    }
+
+    /// Runs the time response.
+    ///
+    /// # Errors
+    /// - [`Error::InvalidParameter`]: a zero or non-finite speed, non-positive revolutions, a
+    ///   discard not less than the duration, zero decimation, a bad time step or divergence
+    ///   bound, a damping matrix of the wrong size;
+    /// - [`Error::NodeOutOfRange`]: an output node;
+    /// - the errors of [`Statics::solve`] (static part), of the supports at Ω, and of the
+    ///   integrators ([`Newmark`], [`Trapezoidal`]): singular systems;
+    /// - [`Error::Diverged`]: a lateral displacement past the bound or a non-finite state,
+    ///   with `dof` the global DOF (of a displacement or velocity), or `n_dofs + k` for
+    ///   internal support state `k` (exact treatment).
+    pub fn run(&self) -> Result<TimeHistory> {
+        self.run_with_load(None::<fn(f64, &mut [f64])>)
+    }
+
+    /// Runs the time response with an extra load `f(t)` on the dynamic part, written in global
+    /// numbering (forces on constrained and axial DOFs are ignored).
+    ///
+    /// # Errors
+    /// As [`TimeResponse::run`].
+    pub fn run_with_load<L: Load>(&self, extra: Option<L>) -> Result<TimeHistory> {
+        let rotor = self.rotor;
+        let speed = finite("time response: speed", self.speed)?;
+        positive("time response: |speed|", speed.abs())?;
+        let dt = self.step_size()?;
+        positive("time response: revolutions", self.revolutions)?;
+        non_negative("time response: discarded revolutions", self.discard)?;
+        if self.discard >= self.revolutions {
+            return Err(Error::InvalidParameter {
+                field: "time response: discarded revolutions".into(),
+                value: self.discard,
+                reason: "must be less than the revolutions run",
+            });
+        }
+        if self.decimation == 0 {
+            return Err(Error::InvalidParameter {
+                field: "time response: decimation".into(),
+                value: 0.0,
+                reason: "must be >= 1",
+            });
+        }
+        let period = TAU / speed.abs();
+        let steps = ((self.revolutions * period / dt).round() as usize).max(1);
+        let discard = (self.discard * period / dt).round() as usize;
+        let nodes = match &self.nodes {
+            Some(n) => n.clone(),
+            None => (0..rotor.n_nodes()).collect(),
+        };
+        if let Some(&node) = nodes.iter().find(|&&n| n >= rotor.n_nodes()) {
+            return Err(Error::NodeOutOfRange {
+                what: "time response output".into(),
+                node,
+                n_nodes: rotor.n_nodes(),
+            });
+        }
+        if let Some(c) = &self.damping {
+            rotor.check_global_matrix("damping matrix", c)?;
+        }
+
+        let (static_load, harmonic) = self.loads();
+        let q_s = self.static_part(static_load)?;
+        let free = rotor.free_lateral_dofs();
+        // Output: (x, y) free indices per node; a constrained DOF stays at its static value.
+        let outputs: Vec<[Option<usize>; 2]> = nodes
+            .iter()
+            .map(|&n| [Dof::X, Dof::Y].map(|d| free.local_index(d.global(n))))
+            .collect();
+        let mut run = Run {
+            outputs: &outputs,
+            steps,
+            discard,
+            decimation: self.decimation,
+            x: vec![Vec::new(); nodes.len()],
+            y: vec![Vec::new(); nodes.len()],
+        };
+        let load = RotorLoad {
+            harmonic: HarmonicLoad {
+                omega: speed.abs(),
+                cos: free
+                    .restrict_vector(&harmonic)
+                    .iter()
+                    .map(|f| f.re)
+                    .collect(),
+                sin: free
+                    .restrict_vector(&harmonic)
+                    .iter()
+                    .map(|f| -f.im)
+                    .collect(),
+            },
+            extra,
+            global: vec![0.0; rotor.n_dofs()],
+            free: &free,
+            offset: 0,
+        };
+        let diverged = |e: Error, n: usize| match e {
+            Error::Diverged {
+                time,
+                step,
+                dof,
+                value,
+            } => Error::Diverged {
+                time,
+                step,
+                dof: match dof {
+                    d if d < 2 * n => free.global_indices()[d % n],
+                    d => rotor.n_dofs() + d - 2 * n,
+                },
+                value,
+            },
+            e => e,
+        };
+        let n = free.len();
+        match self.dynamics {
+            SupportDynamics::Frozen => {
+                let newmark = self.newmark(&free, dt)?;
+                let newmark = match self.start {
+                    TransientStart::Rest => newmark,
+                    TransientStart::SteadyState => newmark.steady_state(&load.harmonic, true),
+                };
+                let mut state = newmark.start(load)?;
+                run.record(&mut state).map_err(|e| diverged(e, n))?;
+            }
+            SupportDynamics::Exact => {
+                let (e, a) = self.first_order(&free)?;
+                let mut trapezoidal = Trapezoidal::new(&e, &a)?
+                    .time_step(dt)
+                    .divergence_bound(self.bound, 0..n);
+                let load = RotorLoad { offset: n, ..load };
+                if self.start == TransientStart::SteadyState {
+                    let mut first = HarmonicLoad {
+                        omega: load.harmonic.omega,
+                        cos: vec![0.0; e.nrows()],
+                        sin: vec![0.0; e.nrows()],
+                    };
+                    first.cos[n..2 * n].copy_from_slice(&load.harmonic.cos);
+                    first.sin[n..2 * n].copy_from_slice(&load.harmonic.sin);
+                    trapezoidal = trapezoidal.steady_state(&first, true);
+                }
+                let mut state = trapezoidal.start(load)?;
+                run.record(&mut state).map_err(|e| diverged(e, n))?;
+            }
+        }
+        let static_displacement: Vec<[f64; 2]> = nodes
+            .iter()
+            .map(|&n| [q_s[DOF_PER_NODE * n], q_s[DOF_PER_NODE * n + 1]])
+            .collect();
+        for (k, s) in static_displacement.iter().enumerate() {
+            run.x[k].iter_mut().for_each(|v| *v += s[0]);
+            run.y[k].iter_mut().for_each(|v| *v += s[1]);
+        }
+        let samples = run.x.first().map_or(0, Vec::len);
+        let start = discard.div_ceil(self.decimation) * self.decimation;
+        let interval = dt * self.decimation as f64;
+        Ok(TimeHistory {
+            speed,
+            sample_interval: interval,
+            times: (0..samples)
+                .map(|i| (start + i * self.decimation) as f64 * dt)
+                .collect(),
+            nodes,
+            x: run.x,
+            y: run.y,
+            static_displacement,
+        })
+    }
+
+    /// The static load (global) and the 1X complex amplitudes (global) of the built-in loads.
+    fn loads(&self) -> (Vec<f64>, Vec<Complex64>) {
+        let rotor = self.rotor;
+        let mut harmonic = match &self.unbalance {
+            Some(u) => u.amplitudes(rotor.n_dofs(), self.speed),
+            None => vec![Complex64::new(0.0, 0.0); rotor.n_dofs()],
+        };
+        let mut static_load = vec![0.0; rotor.n_dofs()];
+        if let Some(t) = &self.thermal {
+            let (s, h) = t.static_and_harmonic(rotor);
+            static_load = s;
+            for (a, b) in harmonic.iter_mut().zip(h) {
+                *a += b;
+            }
+        }
+        (static_load, harmonic)
+    }
+
+    /// The static part `q_s` (global numbering) under gravity and the static thermal load.
+    fn static_part(&self, thermal: Vec<f64>) -> Result<Vec<f64>> {
+        let n = self.rotor.n_dofs();
+        if !self.gravity && thermal.iter().all(|&f| f == 0.0) {
+            return Ok(vec![0.0; n]);
+        }
+        let solution = Statics::new(self.rotor)
+            .gravity(self.gravity)
+            .load_vector_term(thermal)
+            .support_model(self.static_model)
+            .solve()?;
+        Ok(solution.displacements.into_iter().flatten().collect())
+    }
+
+    /// Structural `K`, `C − Ω G` (with the extra damping) and `M` on the free DOFs.
+    fn structural(&self, free: &DofSelection) -> Result<[GlobalMatrix; 3]> {
+        let rotor = self.rotor;
+        let n = rotor.n_dofs();
+        let g = rotor.gyroscopic_matrix()?;
+        let mut c_terms = vec![(-self.speed, &g)];
+        if let Some(c) = &self.damping {
+            c_terms.push((1.0, c));
+        }
+        Ok([
+            free.restrict_matrix(&rotor.stiffness_matrix()?)?,
+            free.restrict_matrix(&linear_combination(n, &c_terms)?)?,
+            free.restrict_matrix(&rotor.mass_matrix()?)?,
+        ])
+    }
+
+    /// The frozen second-order system for Newmark.
+    fn newmark(&self, free: &DofSelection, dt: f64) -> Result<Newmark> {
+        let [k, c, m] = self.structural(free)?;
+        let terms = support_terms(self.rotor, free, |_| {
+            SupportEvaluation::At(self.speed.abs())
+        })?;
+        let nf = free.len();
+        let with = |a: &GlobalMatrix, entries: &[(usize, usize, f64)]| {
+            let t: Vec<_> = entries
+                .iter()
+                .map(|&(i, j, v)| Triplet::new(i, j, v))
+                .collect();
+            linear_combination(nf, &[(1.0, a), (1.0, &sparse_from_triplets(nf, &t)?)])
+        };
+        Ok(
+            Newmark::new(&m, &with(&c, &terms.damping)?, &with(&k, &terms.stiffness)?)?
+                .time_step(dt)
+                .divergence_bound(self.bound),
+        )
+    }
+
+    /// The first-order system `E ẏ = A y` in `y = [q, q̇, z]` with the supports' internal
+    /// states (those without any at Ω).
+    fn first_order(&self, free: &DofSelection) -> Result<(GlobalMatrix, GlobalMatrix)> {
+        let [k, c, m] = self.structural(free)?;
+        let terms = support_terms(self.rotor, free, |s| {
+            if s.support.dynamics().is_some() {
+                SupportEvaluation::Dynamic
+            } else {
+                SupportEvaluation::At(self.speed.abs())
+            }
+        })?;
+        let n = free.len();
+        let dim = 2 * n + terms.n_states();
+        let mut e = Vec::with_capacity(2 * n + m.compute_nnz());
+        let mut a = Vec::new();
+        for i in 0..n {
+            e.push(Triplet::new(i, i, 1.0));
+            a.push(Triplet::new(i, n + i, 1.0));
+        }
+        let push = |out: &mut Vec<_>, mat: &GlobalMatrix, row: usize, col: usize, s: f64| {
+            for j in 0..mat.ncols() {
+                for (i, &v) in mat.row_idx_of_col(j).zip(mat.val_of_col(j)) {
+                    out.push(Triplet::new(row + i, col + j, s * v));
+                }
+            }
+        };
+        push(&mut e, &m, n, n, 1.0);
+        push(&mut a, &k, n, 0, -1.0);
+        push(&mut a, &c, n, n, -1.0);
+        for &(i, j, v) in &terms.stiffness {
+            a.push(Triplet::new(n + i, j, -v));
+        }
+        for &(i, j, v) in &terms.damping {
+            a.push(Triplet::new(n + i, n + j, -v));
+        }
+        let mut offset = 2 * n;
+        for axis in &terms.dynamics {
+            let d = &axis.dynamics;
+            for i in 0..axis.n_states() {
+                e.push(Triplet::new(offset + i, offset + i, 1.0));
+                for j in 0..axis.n_states() {
+                    a.push(Triplet::new(offset + i, offset + j, d.a[(i, j)]));
+                }
+                if let Some(s) = axis.sensor {
+                    a.push(Triplet::new(offset + i, s, d.b[i]));
+                }
+                if let Some(act) = axis.actuator {
+                    a.push(Triplet::new(n + act, offset + i, d.c[i]));
+                }
+            }
+            offset += axis.n_states();
+        }
+        Ok((
+            sparse_from_triplets(dim, &e)?,
+            sparse_from_triplets(dim, &a)?,
+        ))
+    }
+}
+
+/// The load of the integrated system: the built-in 1X loads and an optional user load, mapped
+/// from global numbering to the free DOFs at `offset` (0 for `[q]`, `n` for `[q, q̇, z]`).
+struct RotorLoad<'f, L> {
+    harmonic: HarmonicLoad,
+    extra: Option<L>,
+    global: Vec<f64>,
+    free: &'f DofSelection,
+    offset: usize,
+}
+
+impl<L: Load> Load for RotorLoad<'_, L> {
+    fn load(&mut self, t: f64, f: &mut [f64]) {
+        let f = &mut f[self.offset..self.offset + self.harmonic.cos.len()];
+        self.harmonic.load(t, f);
+        if let Some(extra) = &mut self.extra {
+            self.global.fill(0.0);
+            extra.load(t, &mut self.global);
+            for (fi, &g) in f.iter_mut().zip(self.free.global_indices()) {
+                *fi += self.global[g];
+            }
+        }
+    }
+}
+
+/// A running integration whose first states are the free lateral displacements.
+trait Stepper {
+    fn advance(&mut self) -> Result<()>;
+    fn displacement(&self, i: usize) -> f64;
+}
+
+impl<L: Load> Stepper for NewmarkState<'_, L, NoHook> {
+    fn advance(&mut self) -> Result<()> {
+        self.step()
+    }
+    fn displacement(&self, i: usize) -> f64 {
+        NewmarkState::displacement(self)[i]
+    }
+}
+
+impl<L: Load> Stepper for TrapezoidalState<'_, L> {
+    fn advance(&mut self) -> Result<()> {
+        self.step()
+    }
+    fn displacement(&self, i: usize) -> f64 {
+        self.state()[i]
+    }
+}
+
+/// Steps a [`Stepper`] and records the output displacements after the discarded transient.
+struct Run<'o> {
+    outputs: &'o [[Option<usize>; 2]],
+    steps: usize,
+    discard: usize,
+    decimation: usize,
+    x: Vec<Vec<f64>>,
+    y: Vec<Vec<f64>>,
+}
+
+impl Run<'_> {
+    fn record(&mut self, state: &mut impl Stepper) -> Result<()> {
+        let kept = (self.steps + 1).saturating_sub(self.discard) / self.decimation + 1;
+        for v in self.x.iter_mut().chain(self.y.iter_mut()) {
+            v.reserve(kept);
+        }
+        for step in 0..=self.steps {
+            if step > 0 {
+                state.advance()?;
+            }
+            if step >= self.discard && step % self.decimation == 0 {
+                for (k, [ix, iy]) in self.outputs.iter().enumerate() {
+                    self.x[k].push(ix.map_or(0.0, |i| state.displacement(i)));
+                    self.y[k].push(iy.map_or(0.0, |i| state.displacement(i)));
+                }
+            }
+        }
+        Ok(())
+    }
+}
