@@ -17,6 +17,7 @@ pub mod paper;
 pub mod post;
 pub mod section;
 pub mod support;
+pub mod thermal;
 
 pub use analysis::{
     Campbell, CampbellDiagram, EigenSolver, HarmonicResponse, Modal, ModalSolution, Mode,
