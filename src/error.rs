@@ -128,6 +128,16 @@ pub enum Error {
         /// Its value.
         value: f64,
     },
+    /// A data file (CSV) with a missing column or a value that is not a finite number.
+    #[error("{path}: line {line}: {message}")]
+    DataFile {
+        /// The path as given.
+        path: String,
+        /// Line of the offending record, from 1 (the header is line 1); 0 for the whole file.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
     /// A file that cannot be read.
     #[error("cannot read {path}: {message}")]
     Io {

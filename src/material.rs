@@ -138,6 +138,37 @@ impl Material {
         self
     }
 
+    /// Young's modulus E(T) \[Pa\] at `temperature` \[°C\]: the table if given, else the
+    /// constant [`Material::youngs_modulus`].
+    pub fn youngs_modulus_at(&self, temperature: f64) -> f64 {
+        self.youngs_modulus_table
+            .as_ref()
+            .map_or(self.youngs_modulus, |t| t.at(temperature))
+    }
+
+    /// The free thermal strain from `reference` to `temperature` \[°C\],
+    /// `ε_T = ∫_{T_ref}^{T} α(τ) dτ`: exact for the piecewise-linear instantaneous table
+    /// α(T) (held constant beyond its ends), else `α (T − T_ref)` with the secant coefficient.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] if the material has no thermal expansion data or a
+    /// temperature is not finite.
+    pub fn thermal_strain(&self, temperature: f64, reference: f64) -> Result<f64> {
+        finite("thermal strain: temperature", temperature)?;
+        finite("thermal strain: reference temperature", reference)?;
+        if let Some(table) = &self.thermal_expansion_table {
+            return Ok(integral(table, temperature) - integral(table, reference));
+        }
+        match self.thermal_expansion {
+            Some(alpha) => Ok(alpha * (temperature - reference)),
+            None => Err(Error::InvalidParameter {
+                field: format!("material {}: thermal_expansion", self.name),
+                value: f64::NAN,
+                reason: "is needed for thermal strains (set a coefficient or a table)",
+            }),
+        }
+    }
+
     /// Shear modulus G \[Pa\].
     pub fn shear_modulus(&self) -> f64 {
         match self.shear {
@@ -193,4 +224,23 @@ impl Material {
         }
         Ok(())
     }
+}
+
+/// `∫_{T_0}^{t} v(τ) dτ` of the piecewise-linear table `v` held constant beyond its ends, from
+/// its first temperature `T_0` (negative below it).
+fn integral(table: &TemperatureTable, t: f64) -> f64 {
+    let (ts, vs) = (table.temperatures(), table.values());
+    let mut sum = 0.0;
+    if t <= ts[0] {
+        return vs[0] * (t - ts[0]);
+    }
+    for k in 1..ts.len() {
+        let (a, b) = (ts[k - 1], ts[k]);
+        if t <= b {
+            let vt = table.at(t);
+            return sum + 0.5 * (vs[k - 1] + vt) * (t - a);
+        }
+        sum += 0.5 * (vs[k - 1] + vs[k]) * (b - a);
+    }
+    sum + vs[ts.len() - 1] * (t - ts[ts.len() - 1])
 }

@@ -17,5 +17,6 @@ mod newmark;
 mod post;
 mod properties;
 mod statics;
+mod thermal_moments;
 mod transient;
 mod trapezoidal;

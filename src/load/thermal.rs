@@ -69,10 +69,14 @@ pub enum ThermalFrame {
     RotorFixed,
 }
 
-/// Thermal bending loads from moments given at every node.
+/// Thermal bending loads from moments given at every node, or at both ends of every element
+/// (where the section steps, the moment jumps at the node).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ThermalLoad {
+    /// Per node (the Eq. 16 input).
     moments: Vec<ThermalMoment>,
+    /// Per element, at its two end sections (the consistent load's input).
+    ends: Vec<[ThermalMoment; 2]>,
     model: ThermalLoadModel,
     frame: ThermalFrame,
 }
@@ -92,11 +96,53 @@ impl ThermalLoad {
             });
         }
         for (i, m) in moments.iter().enumerate() {
-            finite(format!("thermal moment at node {i}: m_x"), m.m_x)?;
-            finite(format!("thermal moment at node {i}: m_y"), m.m_y)?;
+            check_moment(&format!("thermal moment at node {i}"), m)?;
         }
         Ok(Self {
+            ends: moments.windows(2).map(|w| [w[0], w[1]]).collect(),
             moments,
+            model: ThermalLoadModel::Consistent,
+            frame: ThermalFrame::StatorFixed,
+        })
+    }
+
+    /// Moments at the two end sections of each element of `rotor` (consistent model,
+    /// stator-fixed). The nodal moments of Eq. 16 are then the means of the two sides at interior
+    /// nodes.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a length different from the number of elements or a
+    /// non-finite moment.
+    pub fn per_element(rotor: &Rotor, ends: Vec<[ThermalMoment; 2]>) -> Result<Self> {
+        if ends.len() != rotor.elements().len() {
+            return Err(Error::InvalidParameter {
+                field: "thermal moments per element: count".into(),
+                value: ends.len() as f64,
+                reason: "must equal the number of elements",
+            });
+        }
+        for (e, pair) in ends.iter().enumerate() {
+            for (side, m) in ["left", "right"].iter().zip(pair) {
+                check_moment(&format!("thermal moment of element {e} ({side} end)"), m)?;
+            }
+        }
+        let n = ends.len();
+        let moments = (0..=n)
+            .map(
+                |k| match (k.checked_sub(1).map(|e| ends[e][1]), ends.get(k)) {
+                    (Some(a), Some(b)) => ThermalMoment {
+                        m_x: 0.5 * (a.m_x + b[0].m_x),
+                        m_y: 0.5 * (a.m_y + b[0].m_y),
+                    },
+                    (Some(a), None) => a,
+                    (None, Some(b)) => b[0],
+                    (None, None) => ThermalMoment::default(),
+                },
+            )
+            .collect();
+        Ok(Self {
+            moments,
+            ends,
             model: ThermalLoadModel::Consistent,
             frame: ThermalFrame::StatorFixed,
         })
@@ -124,9 +170,14 @@ impl ThermalLoad {
         &self.moments
     }
 
+    /// The moments at the two end sections of each element.
+    pub fn element_moments(&self) -> &[[ThermalMoment; 2]] {
+        &self.ends
+    }
+
     /// The load vector of the moments as given (at t = 0), global numbering.
     pub fn vector(&self, rotor: &Rotor) -> Vec<f64> {
-        self.vector_of(rotor, &self.moments)
+        self.vector_of(rotor, &self.moments, &self.ends)
     }
 
     /// Splits the load into a static part and a 1X complex amplitude `F` (`f(t) = Re(F e^{jΩt})`):
@@ -138,7 +189,17 @@ impl ThermalLoad {
             ThermalFrame::StatorFixed => (f0, vec![Complex64::new(0.0, 0.0); rotor.n_dofs()]),
             ThermalFrame::RotorFixed => {
                 // (m_y, m_x) turned by 90°: f(t) = cos Ωt f(m) + sin Ωt f(R m) = Re((f − j f_R) e^{jΩt}).
-                let f90 = self.vector_of(rotor, &self.rotated_quarter());
+                let quarter = |m: &ThermalMoment| ThermalMoment {
+                    m_x: m.m_y,
+                    m_y: -m.m_x,
+                };
+                let nodal: Vec<_> = self.moments.iter().map(quarter).collect();
+                let ends: Vec<_> = self
+                    .ends
+                    .iter()
+                    .map(|p| p.each_ref().map(quarter))
+                    .collect();
+                let f90 = self.vector_of(rotor, &nodal, &ends);
                 let h = f0
                     .iter()
                     .zip(&f90)
@@ -149,22 +210,17 @@ impl ThermalLoad {
         }
     }
 
-    fn rotated_quarter(&self) -> Vec<ThermalMoment> {
-        self.moments
-            .iter()
-            .map(|m| ThermalMoment {
-                m_x: m.m_y,
-                m_y: -m.m_x,
-            })
-            .collect()
-    }
-
-    fn vector_of(&self, rotor: &Rotor, moments: &[ThermalMoment]) -> Vec<f64> {
+    fn vector_of(
+        &self,
+        rotor: &Rotor,
+        moments: &[ThermalMoment],
+        ends: &[[ThermalMoment; 2]],
+    ) -> Vec<f64> {
         let mut f = vec![0.0; rotor.n_dofs()];
         match self.model {
             ThermalLoadModel::Consistent => {
                 for (e, el) in rotor.elements().iter().enumerate() {
-                    let fe = consistent_element_load(el, moments[e], moments[e + 1]);
+                    let fe = consistent_element_load(el, ends[e][0], ends[e][1]);
                     for (i, v) in fe.iter().enumerate() {
                         f[DOF_PER_NODE * e + i] += v;
                     }
@@ -179,6 +235,12 @@ impl ThermalLoad {
         }
         f
     }
+}
+
+fn check_moment(what: &str, m: &ThermalMoment) -> Result<()> {
+    finite(format!("{what}: m_x"), m.m_x)?;
+    finite(format!("{what}: m_y"), m.m_y)?;
+    Ok(())
 }
 
 /// `K_e u*` for moments varying linearly from `a` to `b` over the element (module docs).

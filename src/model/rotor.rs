@@ -91,6 +91,39 @@ pub struct Rotor {
 }
 
 impl Rotor {
+    /// The rotor with each shaft element's Young's modulus (and shear modulus, at constant
+    /// Poisson's ratio) taken from its material's table E(T) at the element's temperature
+    /// `temperatures[e]` \[°C\] (e.g. from
+    /// [`ThermalSections::element_temperatures`](crate::thermal::ThermalSections::element_temperatures)).
+    /// Materials without a table keep their modulus. Disks, supports and everything else are
+    /// unchanged.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) for a length different from
+    /// the number of elements, a non-finite temperature or a modulus the element rejects.
+    pub fn at_element_temperatures(&self, temperatures: &[f64]) -> crate::Result<Rotor> {
+        if temperatures.len() != self.elements.len() {
+            return Err(crate::Error::InvalidParameter {
+                field: "element temperatures: count".into(),
+                value: temperatures.len() as f64,
+                reason: "must equal the number of elements",
+            });
+        }
+        let mut rotor = self.clone();
+        for ((el, &seg), &t) in rotor
+            .elements
+            .iter_mut()
+            .zip(&self.element_segment)
+            .zip(temperatures)
+        {
+            crate::error::finite("element temperature", t)?;
+            let mut material = self.segments[seg].material.clone();
+            material.youngs_modulus = material.youngs_modulus_at(t);
+            *el = ShaftElement::new(el.length, el.section, &material, el.theory)?;
+        }
+        Ok(rotor)
+    }
+
     /// Number of nodes.
     pub fn n_nodes(&self) -> usize {
         self.node_positions.len()

@@ -9,6 +9,14 @@
 //! `z` along the axis from the rotor's left end \[m\], θ \[rad\] from +x toward +y (stator
 //! frame unless said otherwise). Temperatures in °C.
 
+pub mod field;
+#[cfg(feature = "csv")]
+pub mod import;
+pub mod section;
+
+pub use field::SectionField;
+pub use section::{SectionQuadrature, ThermalResultants, ThermalSections, moments_at_nodes};
+
 /// A temperature field on the rotor: `T(r, θ, z)` \[°C\].
 ///
 /// Implementations must be defined (finite) at every point of the rotor's cross-sections.
