@@ -1,18 +1,23 @@
-//! Glue to faer: a sparse LU that refuses singular systems.
+//! Glue to faer, and a banded LU: factorizations that refuse singular systems.
 //!
 //! [`SparseLu`] equilibrates the matrix symmetrically by its diagonal (`D A D` with
 //! `D = diag(|a_ii|^{-1/2})`, which removes the disparity of translational and rotational
 //! units), factors it with faer's sparse LU with partial pivoting, and estimates the 1-norm
 //! condition number of the equilibrated matrix with Hager's method (Higham 2002, Alg. 15.1). A
 //! system whose estimate exceeds [`SINGULAR_CONDITION`] is reported as singular instead of
-//! being solved into noise.
+//! being solved into noise. [`Factorization`] does the same with a banded LU ([`BandLu`]) when
+//! the matrix is banded (rotor matrices in node order are) and with [`SparseLu`] otherwise.
+
+mod band;
+
+pub(crate) use band::{BandLu, band_suits, bandwidths};
 
 use crate::error::{Error, Result};
 use crate::model::GlobalMatrix;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{LuRef, NumericLu, SymbolicLu, factorize_symbolic_lu};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{Col, ColMut, Conj, Par};
+use faer::{ColMut, Conj, Par};
 
 /// Condition-number estimate of the equilibrated matrix above which a system is singular.
 pub const SINGULAR_CONDITION: f64 = 1e14;
@@ -49,10 +54,7 @@ impl SparseLu {
         for j in 0..n {
             for (i, &v) in a.row_idx_of_col(j).zip(a.val_of_col(j)) {
                 if !v.is_finite() {
-                    return Err(Error::Numerical {
-                        what,
-                        reason: format!("non-finite matrix entry ({i}, {j}) = {v}"),
-                    });
+                    return Err(non_finite(what, i, j, v));
                 }
                 triplets.push(Triplet::new(i, j, scale[i] * v * scale[j]));
             }
@@ -154,35 +156,150 @@ impl SparseLu {
                 .solve_transpose_in_place_scratch::<f64>(1, par),
         ));
         let stack = MemStack::new(&mut buffer);
-        let mut x = Col::<f64>::from_fn(n, |_| 1.0 / n as f64);
-        let mut estimate = 0.0;
-        for _ in 0..5 {
-            let mut y = x.clone();
-            self.lu()
-                .solve_in_place_with_conj(Conj::No, y.as_mat_mut(), par, stack);
-            estimate = y.iter().map(|v| v.abs()).sum::<f64>();
-            if !estimate.is_finite() {
-                return f64::INFINITY;
+        inverse_norm_1(n, |y, transpose| {
+            let y = ColMut::from_slice_mut(y).as_mat_mut();
+            if transpose {
+                self.lu()
+                    .solve_transpose_in_place_with_conj(Conj::No, y, par, stack);
+            } else {
+                self.lu().solve_in_place_with_conj(Conj::No, y, par, stack);
             }
-            let mut z = Col::<f64>::from_fn(n, |i| if y[i] >= 0.0 { 1.0 } else { -1.0 });
-            self.lu()
-                .solve_transpose_in_place_with_conj(Conj::No, z.as_mat_mut(), par, stack);
-            let (j, zmax) = z
-                .iter()
-                .map(|v| v.abs())
-                .enumerate()
-                .fold((0, 0.0), |acc, (i, v)| if v > acc.1 { (i, v) } else { acc });
-            let ztx: f64 = z.iter().zip(x.iter()).map(|(a, b)| a * b).sum();
-            if !zmax.is_finite() {
-                return f64::INFINITY;
-            }
-            if zmax <= ztx {
-                break;
-            }
-            x = Col::zeros(n);
-            x[j] = 1.0;
+        })
+    }
+}
+
+/// Hager's estimate of ‖A⁻¹‖₁ (Higham 2002, Alg. 15.1) of an order-`n` matrix given by
+/// `solve(y, transpose)`, which overwrites `y` with `A⁻¹ y` or `A⁻ᵀ y`.
+fn inverse_norm_1(n: usize, mut solve: impl FnMut(&mut [f64], bool)) -> f64 {
+    let mut x = vec![1.0 / n as f64; n];
+    let mut y = vec![0.0; n];
+    let mut z = vec![0.0; n];
+    let mut estimate = 0.0;
+    for _ in 0..5 {
+        y.copy_from_slice(&x);
+        solve(&mut y, false);
+        estimate = y.iter().map(|v| v.abs()).sum::<f64>();
+        if !estimate.is_finite() {
+            return f64::INFINITY;
         }
-        estimate
+        for (z, &y) in z.iter_mut().zip(&y) {
+            *z = if y >= 0.0 { 1.0 } else { -1.0 };
+        }
+        solve(&mut z, true);
+        let (j, zmax) = z
+            .iter()
+            .map(|v| v.abs())
+            .enumerate()
+            .fold((0, 0.0), |acc, (i, v)| if v > acc.1 { (i, v) } else { acc });
+        let ztx: f64 = z.iter().zip(&x).map(|(a, b)| a * b).sum();
+        if !zmax.is_finite() {
+            return f64::INFINITY;
+        }
+        if zmax <= ztx {
+            break;
+        }
+        x.fill(0.0);
+        x[j] = 1.0;
+    }
+    estimate
+}
+
+/// A factored square system `A x = b`: banded LU when `A` is banded enough
+/// ([`band_suits`]), [`SparseLu`] otherwise; both equilibrate and refuse singular systems
+/// alike.
+#[derive(Debug)]
+pub(crate) enum Factorization {
+    /// Banded LU with partial pivoting.
+    Banded(BandLu<f64>),
+    /// faer's sparse LU.
+    Sparse(Box<SparseLu>),
+}
+
+/// The workspace of [`Factorization::solve_in_place`].
+pub(crate) struct Workspace(MemBuffer);
+
+impl Factorization {
+    /// Factors `a`; `what` and `hint` describe the system in a [`Error::Singular`].
+    ///
+    /// # Errors
+    /// As [`SparseLu::new`]: [`Error::Numerical`] for non-finite entries,
+    /// [`Error::Singular`] for a zero pivot or a condition estimate ≥ [`SINGULAR_CONDITION`].
+    pub(crate) fn new(a: &GlobalMatrix, what: &'static str, hint: &'static str) -> Result<Self> {
+        let n = a.nrows();
+        let entries = || {
+            (0..n).flat_map(|j| {
+                a.row_idx_of_col(j)
+                    .zip(a.val_of_col(j))
+                    .map(move |(i, v)| (i, j, *v))
+            })
+        };
+        let (kl, ku) = bandwidths(entries().map(|(i, j, _)| (i, j)));
+        if !band_suits(n, kl, ku, a.compute_nnz()) {
+            return Ok(Self::Sparse(Box::new(SparseLu::new(a, what, hint)?)));
+        }
+        let mut lu = BandLu::zeros(n, kl, ku);
+        for (i, j, v) in entries() {
+            if !v.is_finite() {
+                return Err(non_finite(what, i, j, v));
+            }
+            lu.add(i, j, v);
+        }
+        lu.equilibrate();
+        let norm = lu.norm_1();
+        let singular = |condition| Error::Singular {
+            what,
+            condition,
+            hint,
+        };
+        lu.factor().map_err(|_| singular(f64::INFINITY))?;
+        let condition = norm
+            * inverse_norm_1(n, |y, transpose| {
+                if transpose {
+                    lu.solve_factored_transpose(y);
+                } else {
+                    lu.solve_factored(y);
+                }
+            });
+        if !(condition.is_finite() && condition < SINGULAR_CONDITION) {
+            return Err(singular(condition));
+        }
+        Ok(Self::Banded(lu))
+    }
+
+    /// The workspace of [`Factorization::solve_in_place`].
+    ///
+    /// # Errors
+    /// [`Error::Numerical`] if it cannot be allocated; `what` names the caller.
+    pub(crate) fn workspace(&self, what: &'static str) -> Result<Workspace> {
+        let req = match self {
+            Self::Banded(_) => StackReq::EMPTY,
+            Self::Sparse(lu) => lu.solve_scratch(Par::Seq),
+        };
+        MemBuffer::try_new(req)
+            .map(Workspace)
+            .map_err(|e| Error::Numerical {
+                what,
+                reason: format!("{e:?}"),
+            })
+    }
+
+    /// Solves `A x = b` in place (`rhs` holds `b` on entry, `x` on return) in `workspace`
+    /// (from [`Factorization::workspace`] of `self`); does not allocate.
+    pub(crate) fn solve_in_place(&self, rhs: &mut [f64], workspace: &mut Workspace) {
+        match self {
+            Self::Banded(lu) => lu.solve_in_place(rhs),
+            Self::Sparse(lu) => {
+                lu.solve_in_place_with(rhs, Par::Seq, MemStack::new(&mut workspace.0))
+            }
+        }
+    }
+}
+
+/// The error of a non-finite matrix entry `(i, j) = v`.
+fn non_finite(what: &'static str, i: usize, j: usize, v: f64) -> Error {
+    Error::Numerical {
+        what,
+        reason: format!("non-finite matrix entry ({i}, {j}) = {v}"),
     }
 }
 
@@ -238,4 +355,137 @@ pub(crate) fn balance(a: &mut faer::Mat<f64>, first: usize) -> Vec<f64> {
         }
     }
     d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn matrix(n: usize, entries: &[(usize, usize, f64)]) -> GlobalMatrix {
+        let t: Vec<_> = entries
+            .iter()
+            .map(|&(i, j, v)| Triplet::new(i, j, v))
+            .collect();
+        SparseColMat::try_new_from_triplets(n, n, &t).unwrap()
+    }
+
+    /// Solves with a fresh [`Factorization`] and checks against nalgebra's dense LU.
+    fn solves_like_dense(a: &GlobalMatrix) -> std::result::Result<Factorization, TestCaseError> {
+        let n = a.nrows();
+        let f = Factorization::new(a, "test matrix", "test")
+            .map_err(|e| TestCaseError::fail(format!("{e}")))?;
+        let b: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 1.3).sin()).collect();
+        let mut x = b.clone();
+        f.solve_in_place(&mut x, &mut f.workspace("test").unwrap());
+        let dense = a.to_dense();
+        let d = nalgebra::DMatrix::from_fn(n, n, |i, j| dense[(i, j)]);
+        let xr = d.lu().solve(&nalgebra::DVector::from_vec(b)).unwrap();
+        let scale = xr.amax();
+        for i in 0..n {
+            prop_assert!(
+                (x[i] - xr[i]).abs() <= 1e-9 * scale,
+                "x[{}] {} vs {}",
+                i,
+                x[i],
+                xr[i]
+            );
+        }
+        Ok(f)
+    }
+
+    proptest! {
+        /// Random banded matrices, diagonals of mixed magnitude (rotor units), pivoting
+        /// wherever the diagonal is small.
+        #[test]
+        fn banded_matrices_take_the_band_and_solve_like_dense(
+            n in 1usize..120, kl in 0usize..6, ku in 0usize..6,
+            values in prop::collection::vec(-1.0f64..1.0, 1..50),
+            diagonal in prop::collection::vec(-3.0f64..3.0, 1..50),
+        ) {
+            let mut entries = Vec::new();
+            let mut next = values.iter().cycle();
+            for j in 0..n {
+                let unit = if j % 4 >= 2 { 1e-3 } else { 1.0 };
+                for i in j.saturating_sub(ku)..(j + kl + 1).min(n) {
+                    let v = if i == j { diagonal[j % diagonal.len()] } else { *next.next().unwrap() };
+                    entries.push((i, j, unit * v));
+                }
+            }
+            let a = matrix(n, &entries);
+            let dense = a.to_dense();
+            let d = nalgebra::DMatrix::from_fn(n, n, |i, j| dense[(i, j)]);
+            let svd = d.svd(false, false).singular_values;
+            prop_assume!(svd.min() > 1e-7 * svd.max());
+            let f = solves_like_dense(&a)?;
+            prop_assert!(matches!(f, Factorization::Banded(_)));
+        }
+    }
+
+    #[test]
+    fn a_zero_diagonal_needs_pivoting_and_is_solved() {
+        // Tridiagonal with zero diagonal: rows (0, 1), (2, 3), (4, 5) swap.
+        let n = 6;
+        let mut e = Vec::new();
+        for i in 0..n - 1 {
+            e.push((i, i + 1, 1.0));
+            e.push((i + 1, i, 2.0));
+        }
+        let f = solves_like_dense(&matrix(n, &e)).unwrap();
+        let Factorization::Banded(lu) = &f else {
+            panic!("expected the band");
+        };
+        assert_eq!(lu.pivots(), [1, 1, 3, 3, 5, 5]);
+    }
+
+    #[test]
+    fn singular_banded_matrices_are_errors() {
+        // The free–free chain Laplacian: the rigid mode makes it singular (round-off pivots,
+        // caught by the condition estimate).
+        let n = 40;
+        let mut e = Vec::new();
+        for i in 0..n - 1 {
+            e.extend([
+                (i, i, 1.0),
+                (i + 1, i + 1, 1.0),
+                (i, i + 1, -1.0),
+                (i + 1, i, -1.0),
+            ]);
+        }
+        for a in [
+            matrix(n, &e),
+            matrix(n, &[(0, 0, 1.0), (1, 1, 2.0), (1, 0, 1.0)]),
+        ] {
+            match Factorization::new(&a, "chain", "hint") {
+                Err(Error::Singular {
+                    what: "chain",
+                    hint: "hint",
+                    condition,
+                }) => {
+                    assert!(condition >= SINGULAR_CONDITION, "{condition}");
+                }
+                other => panic!("expected singular, got {other:?}"),
+            }
+        }
+        let nan = matrix(2, &[(0, 0, 1.0), (1, 1, f64::NAN)]);
+        assert!(matches!(
+            Factorization::new(&nan, "nan", ""),
+            Err(Error::Numerical { .. })
+        ));
+    }
+
+    #[test]
+    fn a_wide_band_takes_the_sparse_lu() {
+        // An arrow: tridiagonal plus a full last row and column.
+        let n = 200;
+        let mut e = vec![(n - 1, n - 1, 4.0 * n as f64)];
+        for i in 0..n - 1 {
+            e.extend([(i, i, 4.0), (i, n - 1, 1.0), (n - 1, i, 1.0)]);
+            if i + 1 < n - 1 {
+                e.extend([(i, i + 1, -1.0), (i + 1, i, -1.0)]);
+            }
+        }
+        let f = solves_like_dense(&matrix(n, &e)).unwrap();
+        assert!(matches!(f, Factorization::Sparse(_)));
+    }
 }

@@ -526,3 +526,53 @@ fn divergence_says_when_and_where() {
         other => panic!("{other:?}"),
     }
 }
+
+/// A damped chain of `n` masses with springs to the `b` nearest neighbours (banded, SPD):
+/// `(M, C, K)` with the DOFs numbered through `p`.
+fn permuted_chain(n: usize, b: usize, p: impl Fn(usize) -> usize) -> [GlobalMatrix; 3] {
+    let band = |d: f64, o: f64| {
+        let mut e = Vec::new();
+        for i in 0..n {
+            e.push((p(i), p(i), d));
+            for k in 1..=b.min(n - 1 - i) {
+                let v = -o / k as f64;
+                e.extend([(p(i), p(i + k), v), (p(i + k), p(i), v)]);
+            }
+        }
+        sparse(n, &e)
+    };
+    [band(1.0, 0.05), band(40.0, 10.0), band(8e6, 1e6)]
+}
+
+#[test]
+fn band_and_sparse_factorizations_integrate_alike() {
+    // Node order is banded (banded LU); the scrambled order is not (sparse LU, general
+    // products). The responses agree DOF by DOF.
+    let n = 60;
+    let scramble = |i: usize| (37 * i) % n;
+    let run = |[m, c, k]: [GlobalMatrix; 3], p: &dyn Fn(usize) -> usize| {
+        let x0: Vec<f64> = (0..n).map(|i| 1e-3 * (i as f64 * 0.3).sin()).collect();
+        let mut x = vec![0.0; n];
+        for i in 0..n {
+            x[p(i)] = x0[i];
+        }
+        let r = Newmark::new(&m, &c, &k)
+            .unwrap()
+            .time_step(1e-4)
+            .initial(x, vec![0.0; n])
+            .run(300, |t: f64, f: &mut [f64]| f[p(7)] = (2e3 * t).sin())
+            .unwrap();
+        (0..n)
+            .map(|i| r.displacements[p(i)].clone())
+            .collect::<Vec<_>>()
+    };
+    let banded = run(permuted_chain(n, 3, |i| i), &|i| i);
+    let scrambled = run(permuted_chain(n, 3, scramble), &scramble);
+    let scale = banded
+        .iter()
+        .flatten()
+        .fold(0.0, |a: f64, v| a.max(v.abs()));
+    for (a, b) in banded.iter().flatten().zip(scrambled.iter().flatten()) {
+        assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
+    }
+}

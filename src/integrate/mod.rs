@@ -28,9 +28,10 @@
 //! ```
 //!
 //! since `M + γΔt C + βΔt² K = βΔt² K̂`; the acceleration form used here avoids the
-//! cancellation in `x_{n+1} − x_n`. The matrix is factored once (sparse LU with a singularity
-//! check); every step is two sparse products, one triangular solve pair and vector updates, in
-//! preallocated storage.
+//! cancellation in `x_{n+1} − x_n`. The matrix is factored once (with a singularity check: a
+//! banded LU when the matrices are banded, as rotor matrices in node order are, a sparse LU
+//! otherwise); every step is one pass over `C` and `K` merged (`C ṽ + K x̃`), one triangular
+//! solve pair and vector updates, in preallocated storage.
 //!
 //! # Accuracy and stability
 //!

@@ -1,10 +1,8 @@
 //! The Newmark-β integrator; the scheme is documented in [`crate::integrate`].
 
 use crate::error::{Error, Result};
-use crate::linalg::SparseLu;
+use crate::linalg::{Factorization, Workspace, band_suits, bandwidths};
 use crate::model::GlobalMatrix;
-use faer::Par;
-use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::{SparseColMat, Triplet};
 use num_complex::Complex64;
 
@@ -367,16 +365,12 @@ impl Newmark {
             (gamma * dt, &self.c),
             (beta * dt * dt, &self.k),
         )?;
-        let lu = SparseLu::new(
+        let lu = Factorization::new(
             &effective,
             "Newmark effective matrix M + γΔt C + βΔt² K",
             "some DOF has no mass, damping or stiffness, or the time step is extreme",
         )?;
-        let buffer =
-            MemBuffer::try_new(lu.solve_scratch(Par::Seq)).map_err(|e| Error::Numerical {
-                what: "Newmark workspace",
-                reason: format!("{e:?}"),
-            })?;
+        let workspace = lu.workspace("Newmark workspace")?;
         let mut f = vec![0.0; n];
         load.load(0.0, &mut f);
         let (x, v, a_harmonic) = match &self.start {
@@ -394,13 +388,13 @@ impl Newmark {
                 (x, v, None)
             }
             Start::Static => {
-                let lu = SparseLu::new(
+                let mut x = f.clone();
+                solve(
                     &self.k,
                     "stiffness matrix K of the Newmark static start",
                     "the system has rigid-body modes; start from a given state instead",
+                    &mut x,
                 )?;
-                let mut x = f.clone();
-                lu.solve_in_place(&mut x);
                 (x, vec![0.0; n], None)
             }
             Start::SteadyState {
@@ -427,13 +421,13 @@ impl Newmark {
                 let mut a = f.clone();
                 mul_sub(&self.c, &v, &mut a);
                 mul_sub(&self.k, &x, &mut a);
-                let lu = SparseLu::new(
+                solve(
                     &self.m,
                     "mass matrix M of the Newmark initial acceleration",
                     "some DOF has no mass; give the initial acceleration \
                      (Newmark::initial_acceleration)",
+                    &mut a,
                 )?;
-                lu.solve_in_place(&mut a);
                 a
             }
         };
@@ -447,8 +441,9 @@ impl Newmark {
         }
         Ok(NewmarkState {
             newmark: self,
+            products: Products::new(&self.c, &self.k),
             lu,
-            buffer,
+            workspace,
             load,
             hook,
             x,
@@ -518,13 +513,13 @@ impl Newmark {
                 reason: format!("{e:?}"),
             }
         })?;
-        let lu = SparseLu::new(
+        let mut rhs: Vec<f64> = cos.iter().copied().chain(sin.iter().map(|s| -s)).collect();
+        solve(
             &big,
             "harmonic system K + s C + s² M of the Newmark steady-state start",
             "undamped resonance at the load frequency",
+            &mut rhs,
         )?;
-        let mut rhs: Vec<f64> = cos.iter().copied().chain(sin.iter().map(|s| -s)).collect();
-        lu.solve_in_place(&mut rhs);
         let (xr, xi) = rhs.split_at(n);
         let re = |s: Complex64| -> Vec<f64> {
             xr.iter()
@@ -575,6 +570,149 @@ fn add3(
     })
 }
 
+/// Solves `a x = b` once: `x` holds `b` on entry; `what`, `hint` as in [`Factorization::new`].
+fn solve(a: &GlobalMatrix, what: &'static str, hint: &'static str, x: &mut [f64]) -> Result<()> {
+    let lu = Factorization::new(a, what, hint)?;
+    let mut workspace = lu.workspace(what)?;
+    lu.solve_in_place(x, &mut workspace);
+    Ok(())
+}
+
+/// `C` and `K` merged row by row with both values per entry, `[c_ij, k_ij]`, for
+/// `r −= C ṽ + K x̃` in one pass over the interleaved `[ṽ_j, x̃_j]`: as dense band rows when
+/// banded (no indices, vectorizable), else as compressed rows of the union pattern.
+#[derive(Debug)]
+struct Products {
+    pattern: Pattern,
+    values: Vec<[f64; 2]>,
+    /// `[ṽ_j, x̃_j]`.
+    vx: Vec<[f64; 2]>,
+}
+
+/// Where the entries of [`Products`] are.
+#[derive(Debug)]
+enum Pattern {
+    /// Row `i` holds columns `i − kl ..= i + ku` at `i w + kl + j − i`, `w = kl + ku + 1`,
+    /// zero outside the matrix.
+    Band { kl: usize, ku: usize },
+    /// Row `i` is `start[i]..start[i + 1]` of the values and `columns`.
+    Rows {
+        start: Vec<usize>,
+        columns: Vec<usize>,
+    },
+}
+
+impl Products {
+    fn new(c: &GlobalMatrix, k: &GlobalMatrix) -> Self {
+        let n = c.nrows();
+        let mut entries: Vec<(usize, usize, [f64; 2])> = Vec::new();
+        for (slot, a) in [c, k].into_iter().enumerate() {
+            for j in 0..n {
+                for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
+                    let mut pair = [0.0; 2];
+                    pair[slot] = v;
+                    entries.push((i, j, pair));
+                }
+            }
+        }
+        let vx = vec![[0.0; 2]; n];
+        let (kl, ku) = bandwidths(entries.iter().map(|&(i, j, _)| (i, j)));
+        if band_suits(n, kl, ku, entries.len()) {
+            let w = kl + ku + 1;
+            let mut values = vec![[0.0; 2]; n * w];
+            for (i, j, [cv, kv]) in entries {
+                let at = &mut values[i * w + kl + j - i];
+                at[0] += cv;
+                at[1] += kv;
+            }
+            return Self {
+                pattern: Pattern::Band { kl, ku },
+                values,
+                vx,
+            };
+        }
+        entries.sort_by_key(|&(i, j, _)| (i, j));
+        let mut start = vec![0; n + 1];
+        let mut columns = Vec::with_capacity(entries.len());
+        let mut values: Vec<[f64; 2]> = Vec::with_capacity(entries.len());
+        let mut last = None;
+        for (i, j, [cv, kv]) in entries {
+            match values.last_mut() {
+                Some(value) if last == Some((i, j)) => {
+                    value[0] += cv;
+                    value[1] += kv;
+                }
+                _ => {
+                    columns.push(j);
+                    values.push([cv, kv]);
+                    start[i + 1] = columns.len();
+                    last = Some((i, j));
+                }
+            }
+        }
+        for i in 0..n {
+            start[i + 1] = start[i + 1].max(start[i]);
+        }
+        Self {
+            pattern: Pattern::Rows { start, columns },
+            values,
+            vx,
+        }
+    }
+
+    /// `r −= C v + K x`.
+    fn mul_sub(&mut self, v: &[f64], x: &[f64], r: &mut [f64]) {
+        for (vx, (&v, &x)) in self.vx.iter_mut().zip(v.iter().zip(x)) {
+            *vx = [v, x];
+        }
+        let vx = &self.vx;
+        match &self.pattern {
+            Pattern::Band { kl, ku } => {
+                let (n, w) = (r.len(), kl + ku + 1);
+                for (i, (ri, row)) in r.iter_mut().zip(self.values.chunks_exact(w)).enumerate() {
+                    let (lo, hi) = (i.saturating_sub(*kl), (i + ku + 1).min(n));
+                    *ri -= dot(&row[lo + kl - i..hi + kl - i], &vx[lo..hi]);
+                }
+            }
+            Pattern::Rows { start, columns } => {
+                for (ri, range) in r.iter_mut().zip(start.windows(2)) {
+                    let (columns, values) = (
+                        &columns[range[0]..range[1]],
+                        &self.values[range[0]..range[1]],
+                    );
+                    let mut s = [0.0; 2];
+                    for (&j, &[c, k]) in columns.iter().zip(values) {
+                        let [v, x] = vx[j];
+                        s[0] += c * v;
+                        s[1] += k * x;
+                    }
+                    *ri -= s[0] + s[1];
+                }
+            }
+        }
+    }
+}
+
+/// `Σ_j a_j[0] b_j[0] + a_j[1] b_j[1]` for slices of one length, in four partial sums.
+#[inline]
+fn dot(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    let mut s = [[0.0; 2]; 2];
+    for (a, b) in a.chunks_exact(2).zip(b.chunks_exact(2)) {
+        for l in 0..2 {
+            s[l][0] += a[l][0] * b[l][0];
+            s[l][1] += a[l][1] * b[l][1];
+        }
+    }
+    if let (Some(a), Some(b)) = (
+        a.chunks_exact(2).remainder().first(),
+        b.chunks_exact(2).remainder().first(),
+    ) {
+        s[0][0] += a[0] * b[0];
+        s[0][1] += a[1] * b[1];
+    }
+    (s[0][0] + s[1][0]) + (s[0][1] + s[1][1])
+}
+
 /// `r −= A x`.
 #[inline]
 fn mul_sub(a: &GlobalMatrix, x: &[f64], r: &mut [f64]) {
@@ -588,8 +726,9 @@ fn mul_sub(a: &GlobalMatrix, x: &[f64], r: &mut [f64]) {
 /// A running Newmark integration: the state at the current step and its workspace.
 pub struct NewmarkState<'a, L, H> {
     newmark: &'a Newmark,
-    lu: SparseLu,
-    buffer: MemBuffer,
+    products: Products,
+    lu: Factorization,
+    workspace: Workspace,
     load: L,
     hook: H,
     x: Vec<f64>,
@@ -623,29 +762,36 @@ impl<L: Load, H: Hook> NewmarkState<'_, L, H> {
         let nm = self.newmark;
         let (dt, gamma, beta) = (nm.dt, nm.gamma, nm.beta);
         let (cx, cv) = (dt * dt * (0.5 - beta), dt * (1.0 - gamma));
-        for i in 0..self.x.len() {
-            self.xp[i] = self.x[i] + dt * self.v[i] + cx * self.a[i];
-            self.vp[i] = self.v[i] + cv * self.a[i];
+        for (((xp, vp), &x), (&v, &a)) in self
+            .xp
+            .iter_mut()
+            .zip(&mut self.vp)
+            .zip(&self.x)
+            .zip(self.v.iter().zip(&self.a))
+        {
+            *xp = x + dt * v + cx * a;
+            *vp = v + cv * a;
         }
         let step = self.step + 1;
         let t = step as f64 * dt;
         self.r.fill(0.0);
         self.load.load(t, &mut self.r);
         self.hook.force(t, &self.xp, &self.vp, &mut self.r);
-        mul_sub(&nm.c, &self.vp, &mut self.r);
-        mul_sub(&nm.k, &self.xp, &mut self.r);
-        self.lu
-            .solve_in_place_with(&mut self.r, Par::Seq, MemStack::new(&mut self.buffer));
+        self.products.mul_sub(&self.vp, &self.xp, &mut self.r);
+        self.lu.solve_in_place(&mut self.r, &mut self.workspace);
         let (bx, bv) = (beta * dt * dt, gamma * dt);
         let bound = nm.bound.min(f64::MAX);
         let mut ok = true;
-        for i in 0..self.x.len() {
-            let a = self.r[i];
-            let x = self.xp[i] + bx * a;
-            let v = self.vp[i] + bv * a;
-            self.a[i] = a;
-            self.x[i] = x;
-            self.v[i] = v;
+        for (((x, v), a), ((&xp, &vp), &r)) in self
+            .x
+            .iter_mut()
+            .zip(&mut self.v)
+            .zip(&mut self.a)
+            .zip(self.xp.iter().zip(&self.vp).zip(&self.r))
+        {
+            *a = r;
+            *x = xp + bx * r;
+            *v = vp + bv * r;
             ok &= x.abs() <= bound && v.abs() <= f64::MAX;
         }
         self.step = step;
