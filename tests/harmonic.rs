@@ -116,3 +116,79 @@ fn invalid_harmonic_inputs_are_errors() {
     let r = HarmonicResponse::new(&undamped).unwrap().solve(w, &f);
     assert!(r.is_err() || r.unwrap()[Dof::X.global(2)].norm() > 1e-3);
 }
+
+/// The free-DOF response `[K + K_s − Ω²M + jΩ(C_s − ΩG)] Q = F`, dense (nalgebra), as global
+/// amplitudes.
+fn dense_response(rotor: &Rotor, speed: f64, load: &[Complex64]) -> Vec<Complex64> {
+    let free = rotor.free_lateral_dofs();
+    let dense = |a: &GlobalMatrix| free.restrict_matrix(a).unwrap().to_dense();
+    let (ks, cs) = rotor.support_matrices(speed).unwrap();
+    let (k, m, g, ks, cs) = (
+        dense(&rotor.stiffness_matrix().unwrap()),
+        dense(&rotor.mass_matrix().unwrap()),
+        dense(&rotor.gyroscopic_matrix().unwrap()),
+        dense(&ks),
+        dense(&cs),
+    );
+    let n = free.len();
+    let a = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+        Complex64::new(
+            k[(i, j)] + ks[(i, j)] - speed * speed * m[(i, j)],
+            speed * (cs[(i, j)] - speed * g[(i, j)]),
+        )
+    });
+    let f = nalgebra::DVector::from_vec(free.restrict_vector(load));
+    let x = a.lu().solve(&f).unwrap();
+    free.expand_vector(x.as_slice(), rotor.n_dofs())
+}
+
+#[track_caller]
+fn assert_close(q: &[Complex64], reference: &[Complex64], tol: f64) {
+    let largest = reference.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    for (i, (a, b)) in q.iter().zip(reference).enumerate() {
+        assert!((a - b).norm() <= tol * largest, "dof {i}: {a} vs {b}");
+    }
+}
+
+#[test]
+fn paper_rotor_sweep_matches_a_dense_solve() {
+    // Banded pattern: the complex banded LU, refilled per frequency.
+    let rotor = paper::rotor(3.0).unwrap();
+    let load = UnbalanceLoad::new(
+        &rotor,
+        vec![Unbalance::disk(paper::DISK_NODE, 4.8, 5e-5, 0.3)],
+    )
+    .unwrap();
+    let speeds = [13.0, 143.0, 500.0, 838.0, 1300.0];
+    let sweep = HarmonicResponse::new(&rotor)
+        .unwrap()
+        .unbalance_sweep(&load, &speeds)
+        .unwrap();
+    for (q, &w) in sweep.iter().zip(&speeds) {
+        let f = load.amplitudes(rotor.n_dofs(), w);
+        assert_close(q, &dense_response(&rotor, w, &f), 1e-9);
+    }
+}
+
+#[test]
+fn a_far_sensor_takes_the_sparse_lu_and_matches_a_dense_solve() {
+    // The sensor of the left bearing at the right end couples the first and last nodes: the
+    // band is the whole matrix, so the sparse LU (symbolic part reused) solves it.
+    let steel = Material::paper_steel();
+    let bearing = || LinearBearing::isotropic(2e7, 800.0).unwrap();
+    let rotor = RotorBuilder::new()
+        .shaft(ShaftSegment::solid(1.2, 0.05, &steel).with_elements(39))
+        .disk(20, Disk::new(8.0, 0.05, 0.1))
+        .support_with_sensor(0, 39, bearing())
+        .support(39, bearing())
+        .support(10, bearing())
+        .build()
+        .unwrap();
+    let load = UnbalanceLoad::new(&rotor, vec![Unbalance::disk(20, 8.0, 1e-5, 0.0)]).unwrap();
+    let mut h = HarmonicResponse::new(&rotor).unwrap();
+    for w in [100.0, 700.0, 2000.0] {
+        let q = h.unbalance(&load, w).unwrap();
+        let f = load.amplitudes(rotor.n_dofs(), w);
+        assert_close(&q, &dense_response(&rotor, w, &f), 1e-9);
+    }
+}

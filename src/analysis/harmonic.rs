@@ -12,9 +12,12 @@
 //! non-collocated sensors exact). The steady state exists only if the system is stable — check
 //! with [`Modal`](crate::Modal) under the exact policy.
 //!
-//! All frequencies share one sparsity pattern, so the symbolic LU is computed once.
+//! All frequencies share one sparsity pattern, prepared once: a banded one (rotor matrices in
+//! node order) keeps K, M, G, C in the band layout and refills and refactors a complex banded
+//! LU in place per frequency; any other reuses the symbolic sparse LU.
 
 use crate::error::{Error, Result, finite};
+use crate::linalg::{BandLu, band_suits, bandwidths};
 use crate::load::UnbalanceLoad;
 use crate::model::{DofSelection, GlobalMatrix, Rotor};
 use faer::linalg::solvers::Solve;
@@ -49,7 +52,26 @@ pub struct HarmonicResponse<'a> {
     m: GlobalMatrix,
     g: GlobalMatrix,
     c: Option<GlobalMatrix>,
-    symbolic: Option<SymbolicLu<usize>>,
+    solver: Option<Solver>,
+}
+
+/// The prepared solver of [`HarmonicResponse`].
+#[derive(Debug)]
+enum Solver {
+    /// The complex banded LU, refilled per frequency.
+    Band(Box<BandSolver>),
+    /// faer's sparse LU; the symbolic part once computed.
+    Sparse(Option<SymbolicLu<usize>>),
+}
+
+/// K, M, G, C in the storage layout of `lu`.
+#[derive(Debug)]
+struct BandSolver {
+    k: Vec<f64>,
+    m: Vec<f64>,
+    g: Vec<f64>,
+    c: Vec<f64>,
+    lu: BandLu<c64>,
 }
 
 impl<'a> HarmonicResponse<'a> {
@@ -64,7 +86,7 @@ impl<'a> HarmonicResponse<'a> {
             m: free.restrict_matrix(&rotor.mass_matrix()?)?,
             g: free.restrict_matrix(&rotor.gyroscopic_matrix()?)?,
             c: None,
-            symbolic: None,
+            solver: None,
             free,
             rotor,
         })
@@ -77,7 +99,7 @@ impl<'a> HarmonicResponse<'a> {
     pub fn damping(mut self, c: &GlobalMatrix) -> Result<Self> {
         self.rotor.check_global_matrix("damping matrix", c)?;
         self.c = Some(self.free.restrict_matrix(c)?);
-        self.symbolic = None;
+        self.solver = None;
         Ok(self)
     }
 
@@ -97,34 +119,56 @@ impl<'a> HarmonicResponse<'a> {
                 reason: "must have one finite complex amplitude per DOF",
             });
         }
-        let a = self.dynamic_stiffness(speed)?;
-        if self.symbolic.is_none() {
-            self.symbolic =
-                Some(
-                    SymbolicLu::try_new(a.symbolic()).map_err(|e| Error::Numerical {
-                        what: "harmonic response",
-                        reason: format!("{e:?}"),
-                    })?,
-                );
-        }
-        let symbolic = self.symbolic.clone().ok_or(Error::Numerical {
-            what: "harmonic response",
-            reason: "no symbolic factorization".into(),
-        })?;
         let singular = || Error::Singular {
             what: "dynamic stiffness of the harmonic response",
             condition: f64::INFINITY,
             hint: "an undamped resonance, or a rotor without enough supports",
         };
-        let lu = Lu::try_new_with_symbolic(symbolic, a.as_ref()).map_err(|_| singular())?;
-        let local = self.free.restrict_vector(load);
-        let mut x = Col::<c64>::from_fn(local.len(), |i| local[i]);
-        lu.solve_in_place(x.as_mat_mut());
+        let mut x = self.free.restrict_vector(load);
+        let solver = self.solver.take().unwrap_or_else(|| self.prepare());
+        let solver = self.solver.insert(solver);
+        match solver {
+            Solver::Band(band) => {
+                let BandSolver { k, m, g, c, lu } = &mut **band;
+                let values = k.iter().zip(m.iter()).zip(g.iter().zip(c.iter()));
+                for (a, ((&k, &m), (&g, &c))) in lu.values_mut().iter_mut().zip(values) {
+                    *a = c64::new(k - speed * speed * m, speed * (c - speed * g));
+                }
+                support_entries(self.rotor, &self.free, speed, |i, j, v| lu.add(i, j, v))?;
+                lu.equilibrate();
+                lu.factor().map_err(|_| singular())?;
+                lu.solve_in_place(&mut x);
+            }
+            Solver::Sparse(symbolic) => {
+                let a = dynamic_stiffness(
+                    self.rotor,
+                    &self.free,
+                    [&self.k, &self.m, &self.g],
+                    self.c.as_ref(),
+                    speed,
+                )?;
+                let symbolic = match symbolic {
+                    Some(symbolic) => symbolic,
+                    None => symbolic.insert(SymbolicLu::try_new(a.symbolic()).map_err(|e| {
+                        Error::Numerical {
+                            what: "harmonic response",
+                            reason: format!("{e:?}"),
+                        }
+                    })?),
+                };
+                let lu = Lu::try_new_with_symbolic(symbolic.clone(), a.as_ref())
+                    .map_err(|_| singular())?;
+                let mut col = Col::<c64>::from_fn(x.len(), |i| x[i]);
+                lu.solve_in_place(col.as_mat_mut());
+                for (x, &v) in x.iter_mut().zip(col.iter()) {
+                    *x = v;
+                }
+            }
+        }
         if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
             return Err(singular());
         }
-        let solved: Vec<Complex64> = x.iter().copied().collect();
-        Ok(self.free.expand_vector(&solved, n_dofs))
+        Ok(self.free.expand_vector(&x, n_dofs))
     }
 
     /// The steady response to an unbalance at spin `speed` \[rad/s\].
@@ -151,43 +195,107 @@ impl<'a> HarmonicResponse<'a> {
             .collect()
     }
 
-    /// K + K_s − Ω²M + jΩ(C + C_s − ΩG) on the free DOFs, every structural entry present so that
-    /// the pattern does not depend on Ω.
-    fn dynamic_stiffness(&self, speed: f64) -> Result<SparseColMat<usize, c64>> {
+    /// The solver for the common pattern of the structural and support entries: banded if
+    /// that suits it ([`band_suits`]), sparse otherwise.
+    fn prepare(&self) -> Solver {
         let n = self.free.len();
-        let mut t: Vec<Triplet<usize, usize, c64>> = Vec::new();
-        let mut add = |a: &GlobalMatrix, s: c64| {
-            for j in 0..a.ncols() {
-                for (i, &v) in a.row_idx_of_col(j).zip(a.val_of_col(j)) {
-                    t.push(Triplet::new(i, j, s * v));
+        let structural: Vec<&GlobalMatrix> = [&self.k, &self.m, &self.g]
+            .into_iter()
+            .chain(&self.c)
+            .collect();
+        let mut pattern = Vec::new();
+        for a in &structural {
+            for j in 0..n {
+                pattern.extend(a.row_idx_of_col(j).map(|i| (i, j)));
+            }
+        }
+        for s in self.rotor.supports() {
+            let k = s.stiffness_entries(&[[0.0; 2]; 2], [false; 2]);
+            let c = s.damping_entries(&[[0.0; 2]; 2]);
+            pattern.extend(k.into_iter().chain(c).filter_map(|(r, col, _)| {
+                Some((self.free.local_index(r)?, self.free.local_index(col)?))
+            }));
+        }
+        let (kl, ku) = bandwidths(pattern.iter().copied());
+        if !band_suits(n, kl, ku, pattern.len()) {
+            return Solver::Sparse(None);
+        }
+        let lu = BandLu::zeros(n, kl, ku);
+        let band = |a: Option<&GlobalMatrix>| {
+            let mut values = vec![0.0; lu.storage_len()];
+            if let Some(a) = a {
+                for j in 0..n {
+                    for (i, &v) in a.row_idx_of_col(j).zip(a.val_of_col(j)) {
+                        values[lu.slot(i, j)] += v;
+                    }
                 }
             }
+            values
         };
-        let jw = c64::new(0.0, speed);
-        add(&self.k, c64::new(1.0, 0.0));
-        add(&self.m, c64::new(-speed * speed, 0.0));
-        add(&self.g, -jw * speed);
-        if let Some(c) = &self.c {
-            add(c, jw);
-        }
-        // Support entries are pushed even when zero, to keep the pattern fixed.
-        for s in self.rotor.supports() {
-            let coef = s.support.coefficients(speed.abs())?;
-            let k = s.stiffness_entries(&coef.stiffness, [false; 2]);
-            let c = s.damping_entries(&coef.damping);
-            let on_free = |(r, col, v): (usize, usize, f64), scale: c64| {
-                Some(Triplet::new(
-                    self.free.local_index(r)?,
-                    self.free.local_index(col)?,
-                    scale * v,
-                ))
-            };
-            t.extend(k.into_iter().filter_map(|e| on_free(e, c64::new(1.0, 0.0))));
-            t.extend(c.into_iter().filter_map(|e| on_free(e, jw)));
-        }
-        SparseColMat::try_new_from_triplets(n, n, &t).map_err(|e| Error::Numerical {
-            what: "harmonic response",
-            reason: format!("{e:?}"),
-        })
+        Solver::Band(Box::new(BandSolver {
+            k: band(Some(&self.k)),
+            m: band(Some(&self.m)),
+            g: band(Some(&self.g)),
+            c: band(self.c.as_ref()),
+            lu,
+        }))
     }
+}
+
+/// Calls `emit(i, j, value)` for every support entry of the dynamic stiffness at spin `speed`
+/// on the free DOFs: `K_s(Ω)` and `jΩ C_s(Ω)`, zeros included (the pattern is fixed).
+fn support_entries(
+    rotor: &Rotor,
+    free: &DofSelection,
+    speed: f64,
+    mut emit: impl FnMut(usize, usize, c64),
+) -> Result<()> {
+    let jw = c64::new(0.0, speed);
+    for s in rotor.supports() {
+        let coef = s.support.coefficients(speed.abs())?;
+        let k = s.stiffness_entries(&coef.stiffness, [false; 2]);
+        let c = s.damping_entries(&coef.damping);
+        let scaled = k
+            .into_iter()
+            .map(|e| (e, c64::new(1.0, 0.0)))
+            .chain(c.into_iter().map(|e| (e, jw)));
+        for ((r, col, v), scale) in scaled {
+            if let (Some(i), Some(j)) = (free.local_index(r), free.local_index(col)) {
+                emit(i, j, scale * v);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// K + K_s − Ω²M + jΩ(C + C_s − ΩG) on the free DOFs (`[k, m, g]` and `c` restricted to
+/// them), every structural entry present so that the pattern does not depend on Ω.
+fn dynamic_stiffness(
+    rotor: &Rotor,
+    free: &DofSelection,
+    [k, m, g]: [&GlobalMatrix; 3],
+    c: Option<&GlobalMatrix>,
+    speed: f64,
+) -> Result<SparseColMat<usize, c64>> {
+    let n = free.len();
+    let mut t: Vec<Triplet<usize, usize, c64>> = Vec::new();
+    let mut add = |a: &GlobalMatrix, s: c64| {
+        for j in 0..a.ncols() {
+            for (i, &v) in a.row_idx_of_col(j).zip(a.val_of_col(j)) {
+                t.push(Triplet::new(i, j, s * v));
+            }
+        }
+    };
+    let jw = c64::new(0.0, speed);
+    add(k, c64::new(1.0, 0.0));
+    add(m, c64::new(-speed * speed, 0.0));
+    add(g, -jw * speed);
+    if let Some(c) = c {
+        add(c, jw);
+    }
+    support_entries(rotor, free, speed, |i, j, v| t.push(Triplet::new(i, j, v)))?;
+    SparseColMat::try_new_from_triplets(n, n, &t).map_err(|e| Error::Numerical {
+        what: "harmonic response",
+        reason: format!("{e:?}"),
+    })
 }

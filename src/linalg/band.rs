@@ -122,6 +122,17 @@ impl<T: Scalar> BandLu<T> {
         i * self.ldab() + self.diagonal() + j - i
     }
 
+    /// Length of the storage.
+    pub(crate) fn storage_len(&self) -> usize {
+        self.ab.len()
+    }
+
+    /// The storage, [`BandLu::slot`] by slot, zero outside the band. Before
+    /// [`BandLu::factor`] it holds the matrix.
+    pub(crate) fn values_mut(&mut self) -> &mut [T] {
+        &mut self.ab
+    }
+
     /// `A(i, j) += v` for `(i, j)` in the band.
     pub(crate) fn add(&mut self, i: usize, j: usize, v: T) {
         let s = self.slot(i, j);
