@@ -41,6 +41,16 @@ pub struct RayleighDamping {
 }
 
 impl RayleighDamping {
+    /// η \[1/s\] and β \[s\] given directly.
+    ///
+    /// # Errors
+    /// A non-finite coefficient.
+    pub fn new(eta: f64, beta: f64) -> Result<Self> {
+        finite("rayleigh damping: eta", eta)?;
+        finite("rayleigh damping: beta", beta)?;
+        Ok(Self { eta, beta })
+    }
+
     /// η, β from two (ω \[rad/s\], ξ \[-\]) pairs.
     ///
     /// # Errors

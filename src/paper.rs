@@ -14,12 +14,14 @@
 //! | L6 | 27 | 50 | 2 |
 //!
 //! 15 elements, 16 nodes over 200 mm; the disk (m = 4.8 kg, J_d = 1.25e-2, J_p = 2.5e-2 kg·m²)
-//! at node index 7 (z = 97 mm); two Table 1 magnetic bearings (μ0 = 1.3e-6 as printed, errata
+//! at node index 7 (z = 97 mm), its centre of mass e = 5e-5 m off the axis (the unbalance load,
+//! [`unbalance`]); two Table 1 magnetic bearings (μ0 = 1.3e-6 as printed, errata
 //! defaults b = T_s = 1e-4 s, a = 0.25) at node indices 4 and 9 (z = 53 and 125 mm); steel with
 //! E = 200 GPa, ρ = 7850 kg/m³, ν = 0.3; gravity g = 10 m/s² along −y.
 
 use crate::element::Disk;
 use crate::error::Result;
+use crate::load::{Unbalance, UnbalanceLoad};
 use crate::material::Material;
 use crate::model::{Rotor, RotorBuilder, ShaftSegment};
 use crate::support::MagneticBearing;
@@ -36,6 +38,9 @@ pub const SEGMENTS: [(f64, f64, usize); 6] = [
 
 /// Node index of the disk (node 8 counted from 1).
 pub const DISK_NODE: usize = 7;
+
+/// Eccentricity of the disk's centre of mass \[m\]: the unbalance m·e = 4.8 kg × 5e-5 m.
+pub const DISK_ECCENTRICITY: f64 = 5e-5;
 
 /// Node indices of the two magnetic bearings (nodes 5 and 10 counted from 1).
 pub const AMB_NODES: [usize; 2] = [4, 9];
@@ -65,4 +70,14 @@ pub fn rotor(bias_current: f64) -> Result<Rotor> {
         .support(AMB_NODES[0], amb.clone())
         .support(AMB_NODES[1], amb)
         .build()
+}
+
+/// The paper's unbalance on `rotor` (a rotor built from [`shaft_and_disk`]): the disk's mass
+/// times [`DISK_ECCENTRICITY`] at [`DISK_NODE`], heavy spot along +x at t = 0 (phase 0).
+///
+/// # Errors
+/// [`Error::NodeOutOfRange`](crate::Error::NodeOutOfRange) for a rotor with fewer nodes.
+pub fn unbalance(rotor: &Rotor) -> Result<UnbalanceLoad> {
+    let disk = Unbalance::disk(DISK_NODE, Disk::paper().mass, DISK_ECCENTRICITY, 0.0);
+    UnbalanceLoad::new(rotor, vec![disk])
 }

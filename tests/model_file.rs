@@ -3,7 +3,10 @@
 
 use crate::common::assert_rel;
 use proptest::prelude::*;
-use rotordyn::model_file::{DiskEntry, MAX_ELEMENTS, MaterialEntry, ShaftEntry};
+use rotordyn::model_file::{
+    DampingBasis, DiskEntry, MAX_ELEMENTS, MaterialEntry, RayleighDampingEntry, ShaftEntry,
+    ThermalEntry, ThermalMomentEntry, UnbalanceEntry,
+};
 use rotordyn::*;
 use std::path::PathBuf;
 
@@ -507,8 +510,8 @@ fn unknown_keys_are_errors_at_the_key() {
         assert!(message.contains("unknown field"), "{message}");
     }
     // An unknown section.
-    let text = format!("{VALID}\n[[unbalance]]\nnode = 2\n");
-    assert_error_at(&text, "[[unbalance]]", 0, "unknown field `unbalance`");
+    let text = format!("{VALID}\n[[unbalances]]\nnode = 2\n");
+    assert_error_at(&text, "[[unbalances]]", 0, "unknown field `unbalances`");
 }
 
 #[test]
@@ -952,12 +955,607 @@ fn errors_of_a_changed_model_refer_to_its_written_text() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Loads and damping: [[unbalance]], [[thermal_moment]], [thermal], [rayleigh_damping]
+
+#[test]
+fn paper_file_has_the_paper_unbalance() {
+    let file = model("paper_rotor.toml");
+    let rotor = file.build().unwrap();
+    let load = file.unbalance_load(&rotor).unwrap().unwrap();
+    assert_eq!(load, paper::unbalance(&rotor).unwrap());
+    let by_hand = Unbalance::disk(
+        paper::DISK_NODE,
+        Disk::paper().mass,
+        paper::DISK_ECCENTRICITY,
+        0.0,
+    );
+    assert_eq!(load.unbalances(), &[by_hand]);
+    assert_rel(load.unbalances()[0].magnitude, 2.4e-4, 1e-12);
+    // The file has no other loads, and no damping.
+    assert_eq!(file.thermal_load(&rotor).unwrap(), None);
+    assert_eq!(file.rayleigh_damping(&rotor).unwrap(), None);
+    assert!(file.damping_matrix(&rotor).unwrap().is_none());
+}
+
+#[test]
+fn overhung_file_has_every_load_and_damping_key() {
+    let file = model("overhung_rotor.toml");
+    let rotor = file.build().unwrap();
+    let load = file.unbalance_load(&rotor).unwrap().unwrap();
+    assert_eq!(
+        load.unbalances(),
+        &[
+            Unbalance::disk(11, 11.5, 2e-5, 0.0),
+            Unbalance {
+                node: 0,
+                magnitude: 4e-5,
+                phase: std::f64::consts::FRAC_PI_2,
+            },
+        ]
+    );
+
+    let thermal = file.thermal_load(&rotor).unwrap().unwrap();
+    let mut moments = vec![ThermalMoment::default(); rotor.n_nodes()];
+    moments[4].m_x = 150.0;
+    moments[5].m_x = 220.0;
+    moments[6] = ThermalMoment {
+        m_x: 150.0,
+        m_y: 20.0,
+    };
+    let expected = ThermalLoad::at_nodes(&rotor, moments)
+        .unwrap()
+        .model(ThermalLoadModel::Consistent)
+        .frame(ThermalFrame::StatorFixed);
+    assert_eq!(thermal, expected);
+
+    let (damping, basis) = file.rayleigh_damping(&rotor).unwrap().unwrap();
+    let (expected, [w1, w2]) = RayleighDamping::from_rotor(&rotor, 500.0, 0.02, 0.02).unwrap();
+    assert_eq!(damping, expected);
+    assert_eq!(basis, RayleighBasis::Structural);
+    assert_rel(damping.ratio_at(w1), 0.02, 1e-9);
+    assert!(damping.eta > 0.0 && damping.beta > 0.0);
+    assert_rel(damping.ratio_at(w2), 0.02, 1e-9);
+    assert_same_matrix(
+        &file.damping_matrix(&rotor).unwrap().unwrap(),
+        &expected.matrix(&rotor, RayleighBasis::Structural).unwrap(),
+    );
+}
+
+/// `VALID` with one more table.
+fn with_table(table: &str) -> String {
+    format!("{VALID}\n{table}")
+}
+
+/// The file of `VALID` and `table`, and its rotor.
+fn read_with(table: &str) -> (ModelFile, Rotor) {
+    let file =
+        ModelFile::from_toml_str(&with_table(table)).unwrap_or_else(|e| panic!("{table}: {e}"));
+    let rotor = file.build().unwrap();
+    (file, rotor)
+}
+
+#[test]
+fn unbalance_keys_and_defaults() {
+    let (file, rotor) = read_with("[[unbalance]]\nposition = 0.2\nmagnitude = 1e-4\n");
+    let load = file.unbalance_load(&rotor).unwrap().unwrap();
+    assert_eq!(
+        load.unbalances(),
+        &[Unbalance {
+            node: 2,
+            magnitude: 1e-4,
+            phase: 0.0,
+        }]
+    );
+    let (file, rotor) =
+        read_with("[[unbalance]]\nnode = 4\nmass = 2\neccentricity = 3e-5\nphase = -1.0\n");
+    let load = file.unbalance_load(&rotor).unwrap().unwrap();
+    assert_eq!(load.unbalances(), &[Unbalance::disk(4, 2.0, 3e-5, -1.0)]);
+    // Absent sections are no load.
+    let (file, rotor) = read_with("");
+    assert_eq!(file.unbalance_load(&rotor).unwrap(), None);
+    assert_eq!(file.thermal_load(&rotor).unwrap(), None);
+    assert_eq!(file.rayleigh_damping(&rotor).unwrap(), None);
+}
+
+#[test]
+fn thermal_keys_and_defaults() {
+    let moments = |rotor: &Rotor| {
+        let mut m = vec![ThermalMoment::default(); rotor.n_nodes()];
+        m[1].m_y = -5.0;
+        m[3].m_x = 7.0;
+        m
+    };
+    let entries = "[[thermal_moment]]\nnode = 3\nm_x = 7\n\n\
+                   [[thermal_moment]]\nposition = 0.1\nm_y = -5.0\n";
+    // Defaults: consistent, stator-fixed, with or without the [thermal] table.
+    for settings in ["", "[thermal]\n"] {
+        let (file, rotor) = read_with(&format!("{entries}{settings}"));
+        let load = file.thermal_load(&rotor).unwrap().unwrap();
+        assert_eq!(
+            load,
+            ThermalLoad::at_nodes(&rotor, moments(&rotor)).unwrap()
+        );
+    }
+    for (model, model_name) in [
+        (ThermalLoadModel::Consistent, "consistent"),
+        (ThermalLoadModel::PaperEq16, "paper_eq16"),
+    ] {
+        for (frame, frame_name) in [
+            (ThermalFrame::StatorFixed, "stator_fixed"),
+            (ThermalFrame::RotorFixed, "rotor_fixed"),
+        ] {
+            let settings =
+                format!("[thermal]\nmodel = \"{model_name}\"\nframe = \"{frame_name}\"\n");
+            let (file, rotor) = read_with(&format!("{entries}{settings}"));
+            let load = file.thermal_load(&rotor).unwrap().unwrap();
+            let expected = ThermalLoad::at_nodes(&rotor, moments(&rotor))
+                .unwrap()
+                .model(model)
+                .frame(frame);
+            assert_eq!(load, expected);
+            assert_eq!(load.vector(&rotor), expected.vector(&rotor));
+        }
+    }
+    // [thermal] without moments: no load.
+    let (file, rotor) = read_with("[thermal]\nmodel = \"paper_eq16\"\n");
+    assert_eq!(file.thermal_load(&rotor).unwrap(), None);
+}
+
+#[test]
+fn rayleigh_damping_keys_and_defaults() {
+    let damping = |table: &str| {
+        let (file, rotor) = read_with(&format!("[rayleigh_damping]\n{table}"));
+        let damping = file.rayleigh_damping(&rotor).unwrap().unwrap();
+        (damping, rotor)
+    };
+    let ((d, basis), _) = damping("eta = 2.5\nbeta = 1e-5\n");
+    assert_eq!(d, RayleighDamping::new(2.5, 1e-5).unwrap());
+    assert_eq!(basis, RayleighBasis::Structural);
+    let ((d, basis), _) = damping("eta = 0\nbeta = 1e-5\nbasis = \"structural\"\n");
+    assert_eq!(
+        (d.eta, d.beta, basis),
+        (0.0, 1e-5, RayleighBasis::Structural)
+    );
+    let ((d, _), _) = damping("xi1 = 0.01\nxi2 = 0.02\nomega1 = 100\nomega2 = 1000\n");
+    assert_eq!(
+        d,
+        RayleighDamping::from_ratios(100.0, 0.01, 1000.0, 0.02).unwrap()
+    );
+    // Without frequencies: the rotor's, its supports at support_frequency, by default at
+    // with_supports_at.
+    let ((d, basis), rotor) = damping("xi1 = 0.01\nxi2 = 0.02\nsupport_frequency = 800\n");
+    assert_eq!(
+        d,
+        RayleighDamping::from_rotor(&rotor, 800.0, 0.01, 0.02)
+            .unwrap()
+            .0
+    );
+    assert_eq!(basis, RayleighBasis::Structural);
+    let ((d, basis), rotor) = damping("xi1 = 0.01\nxi2 = 0.02\nwith_supports_at = 600\n");
+    assert_eq!(
+        d,
+        RayleighDamping::from_rotor(&rotor, 600.0, 0.01, 0.02)
+            .unwrap()
+            .0
+    );
+    assert_eq!(basis, RayleighBasis::WithSupportsAt { frequency: 600.0 });
+    let (file, rotor) =
+        read_with("[rayleigh_damping]\neta = 1\nbeta = 2e-6\nwith_supports_at = 600\n");
+    assert_same_matrix(
+        &file.damping_matrix(&rotor).unwrap().unwrap(),
+        &RayleighDamping::new(1.0, 2e-6)
+            .unwrap()
+            .matrix(&rotor, RayleighBasis::WithSupportsAt { frequency: 600.0 })
+            .unwrap(),
+    );
+}
+
+#[test]
+fn load_sections_round_trip() {
+    let mut file = ModelFile::from_toml_str(VALID).unwrap();
+    file.unbalance.push(UnbalanceEntry {
+        node: Some(2),
+        mass: Some(3.0),
+        eccentricity: Some(1e-5),
+        phase: 0.5,
+        ..UnbalanceEntry::default()
+    });
+    file.unbalance.push(UnbalanceEntry {
+        position: Some(0.4),
+        magnitude: Some(2e-5),
+        ..UnbalanceEntry::default()
+    });
+    file.thermal_moment.push(ThermalMomentEntry {
+        node: Some(2),
+        m_x: 10.0,
+        ..ThermalMomentEntry::default()
+    });
+    file.thermal = Some(ThermalEntry {
+        model: Some(ThermalLoadModel::PaperEq16),
+        frame: Some(ThermalFrame::RotorFixed),
+    });
+    file.rayleigh_damping = Some(RayleighDampingEntry {
+        xi1: Some(0.01),
+        xi2: Some(0.03),
+        omega1: Some(100.0),
+        omega2: Some(900.0),
+        basis: Some(DampingBasis::Structural),
+        ..RayleighDampingEntry::default()
+    });
+    let text = file.to_toml_string().unwrap();
+    for needle in [
+        "[[unbalance]]",
+        "[[thermal_moment]]",
+        "[thermal]",
+        "model = \"paper_eq16\"",
+        "frame = \"rotor_fixed\"",
+        "[rayleigh_damping]",
+        "basis = \"structural\"",
+    ] {
+        assert!(text.contains(needle), "{needle}\n{text}");
+    }
+    let again = ModelFile::from_toml_str(&text).unwrap_or_else(|e| panic!("{text}\n{e}"));
+    assert_eq!(again, file);
+    let rotor = again.build().unwrap();
+    assert_eq!(
+        again.unbalance_load(&rotor).unwrap(),
+        file.unbalance_load(&rotor).unwrap()
+    );
+    assert_eq!(
+        again.thermal_load(&rotor).unwrap().unwrap().thermal_frame(),
+        ThermalFrame::RotorFixed
+    );
+}
+
+/// 1-based line and column (in characters) of the `n`-th `needle` in `text`.
+fn position_of(text: &str, needle: &str, n: usize) -> (usize, usize) {
+    let (start, _) = text.match_indices(needle).nth(n).unwrap();
+    let before = &text[..start];
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    (
+        line_of(text, needle, n),
+        before[line_start..].chars().count() + 1,
+    )
+}
+
+#[test]
+fn load_section_errors_are_at_their_key_or_entry() {
+    // (the table appended to VALID, the text the error is at, what the message says)
+    let cases: &[(&str, &str, &str)] = &[
+        // [[unbalance]]
+        (
+            "[[unbalance]]\nnode = 9\nmagnitude = 1e-4\n",
+            "9\n",
+            "unbalance[0]: unbalance 0: node 9 is out of range (the model has 5 nodes",
+        ),
+        (
+            "[[unbalance]]\nposition = 0.15\nmagnitude = 1e-4\n",
+            "0.15",
+            "unbalance[0]: unbalance 0: z = 0.15 m is not a node",
+        ),
+        (
+            "[[unbalance]]\nposition = nan\nmagnitude = 1e-4\n",
+            "nan",
+            "unbalance 0: position",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nposition = 0.1\nmagnitude = 1e-4\n",
+            "0.1\n",
+            "unbalance[0].position: give `node` or `position`, not both",
+        ),
+        (
+            "[[unbalance]]\nmagnitude = 1e-4\n",
+            "[[unbalance]]",
+            "unbalance[0]: needs `node` or `position`",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\n",
+            "[[unbalance]]",
+            "unbalance[0]: needs `magnitude`, or `mass` and `eccentricity`",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmagnitude = 1e-4\nmass = 1\neccentricity = 1e-4\n",
+            "1\ne",
+            "unbalance[0].mass: give `magnitude` or `mass`, not both",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmagnitude = 1e-4\neccentricity = 2e-4\n",
+            "2e-4",
+            "give `magnitude` or `eccentricity`, not both",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmass = 1\n",
+            "[[unbalance]]",
+            "unbalance[0]: `mass` needs `eccentricity`",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\neccentricity = 1e-4\n",
+            "[[unbalance]]",
+            "unbalance[0]: `eccentricity` needs `mass`",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmagnitude = inf\n",
+            "inf",
+            "unbalance[0]: invalid unbalance 0: magnitude = inf: must be finite",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmass = nan\neccentricity = 1e-4\n",
+            "nan",
+            "unbalance[0]: invalid unbalance 0: magnitude",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmass = 1e300\neccentricity = 1e301\n",
+            "1e301",
+            "magnitude = inf",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmagnitude = 1e-4\nphase = nan\n",
+            "nan",
+            "unbalance[0]: invalid unbalance 0: phase",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmagnitude = 1e-4\n\n[[unbalance]]\nnode = 2\nmagnitude = 1e-4\nphase = inf\n",
+            "inf",
+            "unbalance[1]: invalid unbalance 1: phase",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmagnitude = 1e-4\nangle = 1\n",
+            "angle",
+            "unknown field `angle`",
+        ),
+        (
+            "[[unbalance]]\nnode = 1\nmagnitude = \"big\"\n",
+            "\"big\"",
+            "expected f64",
+        ),
+        (
+            "[[unbalance]]\nnode = -1\nmagnitude = 1e-4\n",
+            "-1",
+            "usize",
+        ),
+        // [[thermal_moment]]
+        (
+            "[[thermal_moment]]\nnode = 5\nm_x = 1\n",
+            "5\n",
+            "thermal_moment[0]: thermal moment 0: node 5 is out of range",
+        ),
+        (
+            "[[thermal_moment]]\nposition = 0.05\nm_x = 1\n",
+            "0.05",
+            "thermal moment 0: z = 0.05 m is not a node",
+        ),
+        (
+            "[[thermal_moment]]\nm_x = 1\n",
+            "[[thermal_moment]]",
+            "thermal_moment[0]: needs `node` or `position`",
+        ),
+        (
+            "[[thermal_moment]]\nnode = 2\nm_x = 1\n\n[[thermal_moment]]\nposition = 0.2\nm_y = 1\n",
+            "0.2\nm_y",
+            "thermal_moment[1].position: node 2 already has a thermal moment, from thermal_moment[0]",
+        ),
+        (
+            "[[thermal_moment]]\nnode = 1\nm_x = 1\n\n[[thermal_moment]]\nnode = 3\nm_y = nan\n",
+            "nan",
+            "thermal_moment[1]: invalid thermal moment at node 3: m_y = NaN: must be finite",
+        ),
+        (
+            "[[thermal_moment]]\nnode = 1\nm_x = -inf\n",
+            "-inf",
+            "thermal_moment[0]: invalid thermal moment at node 1: m_x",
+        ),
+        (
+            "[[thermal_moment]]\nnode = 1\nm_z = 1\n",
+            "m_z",
+            "unknown field `m_z`",
+        ),
+        // [thermal]
+        (
+            "[thermal]\nmodel = \"eq16\"\n",
+            "\"eq16\"",
+            "unknown variant `eq16`",
+        ),
+        (
+            "[thermal]\nframe = \"rotating\"\n",
+            "\"rotating\"",
+            "unknown variant `rotating`",
+        ),
+        (
+            "[thermal]\nmodels = \"consistent\"\n",
+            "models",
+            "unknown field `models`",
+        ),
+        ("[thermal]\nmodel = 16\n", "16", "string"),
+        // [rayleigh_damping]
+        (
+            "[rayleigh_damping]\n",
+            "[rayleigh_damping]",
+            "rayleigh_damping: needs `eta` and `beta`, or `xi1` and `xi2`",
+        ),
+        (
+            "[rayleigh_damping]\neta = 1\n",
+            "[rayleigh_damping]",
+            "rayleigh_damping: `eta` needs `beta`",
+        ),
+        (
+            "[rayleigh_damping]\nbeta = 1e-5\n",
+            "[rayleigh_damping]",
+            "`beta` needs `eta`",
+        ),
+        (
+            "[rayleigh_damping]\nxi2 = 0.01\nsupport_frequency = 500\n",
+            "[rayleigh_damping]",
+            "`xi2` needs `xi1`",
+        ),
+        (
+            "[rayleigh_damping]\neta = 1\nbeta = 1e-5\nxi2 = 0.01\n",
+            "0.01",
+            "rayleigh_damping.xi2: give `eta` and `beta`, or `xi1` and `xi2`, not both",
+        ),
+        (
+            "[rayleigh_damping]\neta = 1\nbeta = 1e-5\nsupport_frequency = 500\n",
+            "500",
+            "not both",
+        ),
+        (
+            "[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.02\nomega1 = 100\n",
+            "[rayleigh_damping]",
+            "`omega1` needs `omega2`",
+        ),
+        (
+            "[rayleigh_damping]\nomega1 = 100\nomega2 = 200\n",
+            "[rayleigh_damping]",
+            "`omega1` needs `xi1`",
+        ),
+        (
+            "[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.02\nomega1 = 100\nomega2 = 200\nsupport_frequency = 500\n",
+            "500",
+            "rayleigh_damping.support_frequency: give `omega1` or `support_frequency`, not both",
+        ),
+        (
+            "[rayleigh_damping]\neta = nan\nbeta = 1e-5\n",
+            "nan",
+            "rayleigh_damping: invalid rayleigh damping: eta = NaN: must be finite",
+        ),
+        (
+            "[rayleigh_damping]\neta = 1\nbeta = inf\n",
+            "inf",
+            "invalid rayleigh damping: beta",
+        ),
+        (
+            "[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.02\nomega1 = -100\nomega2 = 200\n",
+            "-100",
+            "invalid rayleigh damping: omega1 = -100",
+        ),
+        (
+            "[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.02\nomega1 = 200\nomega2 = 200.0000001\n",
+            "200.0000001",
+            "omega2 = 200.0000001: must differ from omega1",
+        ),
+        (
+            "[rayleigh_damping]\nxi1 = 0.01\nxi2 = nan\nomega1 = 100\nomega2 = 200\n",
+            "nan",
+            "invalid rayleigh damping: xi2",
+        ),
+        // Checked on reading, though the frequencies come later.
+        (
+            "[rayleigh_damping]\nxi1 = nan\nxi2 = 0.02\nsupport_frequency = 500\n",
+            "nan",
+            "invalid rayleigh damping: xi1",
+        ),
+        (
+            "[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.02\nsupport_frequency = -5\n",
+            "-5",
+            "invalid rayleigh damping: support_frequency = -5: must be finite and >= 0",
+        ),
+        (
+            "[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.02\nsupport_frequency = 0\n",
+            "0\n",
+            "rayleigh_damping.support_frequency: the supports at support_frequency = 0 rad/s: invalid magnetic bearing: omega = 0",
+        ),
+        // The magnetic bearings of VALID need a frequency > 0: the default 0 is at the table.
+        (
+            "[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.02\n",
+            "[rayleigh_damping]",
+            "the supports at support_frequency = 0 rad/s",
+        ),
+        (
+            "[rayleigh_damping]\neta = 1\nbeta = 1e-5\nwith_supports_at = 0\n",
+            "0\n",
+            "rayleigh_damping.with_supports_at: the supports at with_supports_at = 0 rad/s",
+        ),
+        (
+            "[rayleigh_damping]\neta = 1\nbeta = 1e-5\nbasis = \"structural\"\nwith_supports_at = 10\n",
+            "10",
+            "rayleigh_damping.with_supports_at: give `basis` or `with_supports_at`, not both",
+        ),
+        (
+            "[rayleigh_damping]\neta = 1\nbeta = 1e-5\nbasis = \"paper\"\n",
+            "\"paper\"",
+            "unknown variant `paper`, expected `structural`",
+        ),
+        (
+            "[rayleigh_damping]\neta = 1\nbeta = 1e-5\ngamma = 1\n",
+            "gamma",
+            "unknown field `gamma`",
+        ),
+        ("[rayleigh_damping]\neta = [1]\nbeta = 1e-5\n", "[1]", "f64"),
+    ];
+    for &(table, at, what) in cases {
+        let text = with_table(table);
+        let appended = text.len() - table.len();
+        let (line, column, message) = error_of(&text);
+        let (want_line, want_column) = position_of(&text[appended..], at, 0);
+        let offset = text[..appended].matches('\n').count();
+        assert_eq!(
+            (line, column),
+            (want_line + offset, want_column),
+            "{message}\n{table}"
+        );
+        assert!(
+            message.contains(what),
+            "{message:?} lacks {what:?}\n{table}"
+        );
+    }
+}
+
+#[test]
+fn load_errors_of_a_changed_model_refer_to_its_written_text() {
+    let mut file =
+        ModelFile::from_toml_str(&with_table("[[unbalance]]\nnode = 1\nmagnitude = 1e-4\n"))
+            .unwrap();
+    let rotor = file.build().unwrap();
+    file.unbalance[0].magnitude = Some(f64::NAN);
+    file.thermal_moment.push(ThermalMomentEntry {
+        node: Some(7),
+        ..ThermalMomentEntry::default()
+    });
+    let text = file.to_toml_string().unwrap();
+    match file.unbalance_load(&rotor) {
+        Err(Error::ModelFile { line, message, .. }) => {
+            assert_eq!(line, line_of(&text, "magnitude = nan", 0), "{text}");
+            assert!(message.starts_with("unbalance[0]: invalid unbalance 0: magnitude"));
+        }
+        other => panic!("{other:?}"),
+    }
+    match file.thermal_load(&rotor) {
+        Err(Error::ModelFile { line, message, .. }) => {
+            assert_eq!(line, line_of(&text, "node = 7", 0), "{text}");
+            assert!(message.contains("node 7 is out of range"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // Damping ratios at supports that fail at the frequency: an error at the key.
+    file.rayleigh_damping = Some(RayleighDampingEntry {
+        xi1: Some(0.01),
+        xi2: Some(0.02),
+        support_frequency: Some(0.0),
+        ..RayleighDampingEntry::default()
+    });
+    let text = file.to_toml_string().unwrap();
+    for result in [
+        file.rayleigh_damping(&rotor).map(|_| ()),
+        file.damping_matrix(&rotor).map(|_| ()),
+    ] {
+        match result {
+            Err(Error::ModelFile { line, message, .. }) => {
+                assert_eq!(line, line_of(&text, "support_frequency = 0", 0), "{text}");
+                assert!(message.contains("invalid magnetic bearing"), "{message}");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Garbage never panics
 
-/// Reading must never panic; what it accepts must build and round-trip.
+/// Reading must never panic; what it accepts must build, give its loads and round-trip.
 fn read_anything(text: &str) {
     if let Ok(file) = ModelFile::from_toml_str(text) {
-        file.build().unwrap();
+        let rotor = file.build().unwrap();
+        file.unbalance_load(&rotor).unwrap();
+        file.thermal_load(&rotor).unwrap();
         let again = ModelFile::from_toml_str(&file.to_toml_string().unwrap()).unwrap();
         assert_eq!(again, file);
     }
@@ -1003,5 +1601,19 @@ proptest! {
             std::fs::read_to_string(models_dir().join("overhung_rotor.toml")).unwrap()
         };
         read_anything(&mutate(&text, at, remove, &insert));
+    }
+
+    #[test]
+    fn garbage_values_of_the_load_sections_never_panic(
+        section in 0usize..4,
+        key in "(node|position|magnitude|mass|eccentricity|phase|m_x|m_y|model|frame|eta|beta\
+                |xi1|xi2|omega1|omega2|support_frequency|basis|with_supports_at)",
+        value in "(-?[0-9]{0,3}\\.?[0-9]{0,3}(e-?[0-9]{1,3})?|[-+]?(nan|inf)|\"[a-z_]{0,12}\"\
+                  |\\[[-0-9., ]{0,8}\\]|true|\\{\\})",
+        extra in "(|xi1 = 0.01\nxi2 = 0.02\n|eta = 1.0\nbeta = 1e-5\n|magnitude = 1e-4\n|node = 2\n)",
+    ) {
+        let header = ["[[unbalance]]", "[[thermal_moment]]", "[thermal]", "[rayleigh_damping]"];
+        let text = format!("{VALID}\n{}\n{extra}{key} = {value}\n", header[section]);
+        read_anything(&text);
     }
 }

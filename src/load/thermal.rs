@@ -50,7 +50,14 @@ impl ThermalMoment {
 }
 
 /// How sectional moments become nodal loads.
+///
+/// With the feature `serde` it is written in snake case: `"consistent"`, `"paper_eq16"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum ThermalLoadModel {
     /// The consistent, self-equilibrated element load (errata E9).
     #[default]
@@ -60,7 +67,14 @@ pub enum ThermalLoadModel {
 }
 
 /// Which frame the thermal bow is fixed to (errata E11).
+///
+/// With the feature `serde` it is written in snake case: `"stator_fixed"`, `"rotor_fixed"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum ThermalFrame {
     /// Fixed in space: a static load (the paper's reading).
     #[default]

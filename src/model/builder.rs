@@ -283,7 +283,7 @@ impl RotorBuilder {
 }
 
 /// Resolves [`Location`]s against the node positions.
-struct Nodes<'a>(&'a [f64]);
+pub(super) struct Nodes<'a>(pub(super) &'a [f64]);
 
 impl Nodes<'_> {
     /// Validates items and resolves their locations; `kind` names them in errors.
@@ -307,7 +307,7 @@ impl Nodes<'_> {
             .collect()
     }
 
-    fn resolve(&self, at: Location, what: &str) -> Result<usize> {
+    pub(super) fn resolve(&self, at: Location, what: &str) -> Result<usize> {
         let n_nodes = self.0.len();
         match at {
             Location::Node(node) if node < n_nodes => Ok(node),

@@ -1,6 +1,6 @@
 //! The validated rotor model.
 
-use super::builder::ShaftSegment;
+use super::builder::{Location, Nodes, ShaftSegment};
 use super::dof::{DOF_PER_NODE, Dof, DofSelection};
 use crate::element::{Disk, PointMass, ShaftElement};
 use crate::support::Support;
@@ -104,6 +104,17 @@ impl Rotor {
     /// Axial node positions z \[m\], increasing from 0.
     pub fn node_positions(&self) -> &[f64] {
         &self.node_positions
+    }
+
+    /// The node at `at`, resolved as [`RotorBuilder`](super::RotorBuilder) resolves the places
+    /// of what it attaches: a node index, or an axial position that coincides with a node (to
+    /// 1e-9 of the shaft length). `what` names the thing placed there in the error.
+    ///
+    /// # Errors
+    /// [`Error::NodeOutOfRange`](crate::Error::NodeOutOfRange),
+    /// [`Error::NotANode`](crate::Error::NotANode), or a non-finite position.
+    pub fn node_at(&self, at: impl Into<Location>, what: &str) -> crate::Result<usize> {
+        Nodes(&self.node_positions).resolve(at.into(), what)
     }
 
     /// Total shaft length \[m\].

@@ -2,7 +2,7 @@
 //! actuator's physics, the bias current and the control loop of each axis.
 
 use super::source::{FileError, KeyPath};
-use super::{Add, Context, Entry, both, location, support_at};
+use super::{Add, Context, Entry, both, location, needs, support_at};
 use crate::support::MagneticBearing;
 use crate::support::magnetic::{Actuator, Controller, ControllerBuilder};
 use serde::{Deserialize, Serialize};
@@ -173,18 +173,8 @@ impl MagneticBearingEntry {
             ),
             (Some(_), Some(_), _) => return Err(both(path, "controller", "controller_x")),
             (Some(_), None, Some(_)) => return Err(both(path, "controller", "controller_y")),
-            (None, Some(_), None) => {
-                return Err(FileError::at(
-                    path.clone(),
-                    "`controller_x` needs `controller_y`",
-                ));
-            }
-            (None, None, Some(_)) => {
-                return Err(FileError::at(
-                    path.clone(),
-                    "`controller_y` needs `controller_x`",
-                ));
-            }
+            (None, Some(_), None) => return Err(needs(path, "controller_x", "controller_y")),
+            (None, None, Some(_)) => return Err(needs(path, "controller_y", "controller_x")),
             (None, None, None) => {
                 return Err(FileError::at(
                     path.clone(),

@@ -2,13 +2,19 @@
 //!
 //! A [`ModelFile`] describes everything [`RotorBuilder`] takes: materials, shaft segments,
 //! disks, point masses, linear bearings, magnetic bearings (actuator geometry, bias current,
-//! controllers), constraints, gravity and the beam theory. Units are SI, and keys are the names
-//! of the Rust fields and builder setters (`youngs_modulus`, `outer_diameter`, `kp`, …).
+//! controllers), constraints, gravity and the beam theory; and the loads and damping that act
+//! on the rotor without being part of it: unbalances, thermal moments, Rayleigh damping. Units
+//! are SI, and keys are the names of the Rust fields and builder setters (`youngs_modulus`,
+//! `outer_diameter`, `kp`, …).
 //!
 //! - [`ModelFile::from_path`], [`ModelFile::from_toml_str`]: read a file and validate it
-//!   completely (everything [`RotorBuilder::build`] checks, and the file's own rules);
+//!   completely (everything [`RotorBuilder::build`] checks, the loads and damping on the built
+//!   rotor, and the file's own rules);
 //! - [`ModelFile::build`]: the [`Rotor`]; [`ModelFile::to_builder`]: the builder, to add more
 //!   in code;
+//! - [`ModelFile::unbalance_load`], [`ModelFile::thermal_load`],
+//!   [`ModelFile::rayleigh_damping`], [`ModelFile::damping_matrix`]: the loads and damping on
+//!   that rotor, `None` where the file has none;
 //! - [`ModelFile::to_toml_string`]: the file again (read back, it gives an equal `ModelFile`).
 //!
 //! ```
@@ -68,6 +74,10 @@
 //! | `[[linear_bearing]]` | [`LinearBearingEntry`] | constant or tabulated bearings |
 //! | `[[magnetic_bearing]]` | [`MagneticBearingEntry`] | active magnetic bearings |
 //! | `[[constraint]]` | [`ConstraintEntry`] | fixed DOFs |
+//! | `[[unbalance]]` | [`UnbalanceEntry`] | unbalances → [`UnbalanceLoad`] |
+//! | `[[thermal_moment]]` | [`ThermalMomentEntry`] | sectional thermal moments → [`ThermalLoad`] |
+//! | `[thermal]` | [`ThermalEntry`] | model and frame of the thermal load |
+//! | `[rayleigh_damping]` | [`RayleighDampingEntry`] | [`RayleighDamping`] and [`RayleighBasis`] |
 //!
 //! Things attached to the shaft give their place as `node = N` (index from 0 at the left end)
 //! or `position = z` (metres from the left end, which must be a node), exactly one of the two.
@@ -91,7 +101,8 @@
 //! as plain optional keys where the model has enums, the AMB actuator and controller keep their
 //! parameters private behind validating builders (the file calls their public setters), and
 //! the file format stays stable when the Rust types change. Only the plain enums
-//! [`Dof`](crate::Dof) and [`BeamTheory`] derive serde themselves.
+//! [`Dof`](crate::Dof), [`BeamTheory`], [`ThermalLoadModel`](crate::ThermalLoadModel) and
+//! [`ThermalFrame`](crate::ThermalFrame) derive serde themselves.
 //!
 //! Each `[[section]]` entry type turns an entry into what it adds to the builder (a private
 //! trait), and [`ModelFile`] lists the sections in order; adding a section is one type, one
@@ -100,9 +111,20 @@
 //! constructors, everything else by [`RotorBuilder::build`]. When that fails, the entry to
 //! blame is the first one, in file order, whose addition makes the builder fail; it is found
 //! by bisection over the entries, rebuilding (only on the error path).
+//!
+//! The load and damping sections are not builder items: they are read against the built rotor
+//! (their nodes resolved by [`Rotor::node_at`], their values validated by [`UnbalanceLoad::new`],
+//! [`ThermalLoad::at_nodes`] and the [`RayleighDamping`] constructors, the entry to blame found
+//! by the same bisection). Reading a file checks them all; only the undamped modal analysis
+//! that gives ω₁, ω₂ of damping ratios without frequencies waits for
+//! [`ModelFile::rayleigh_damping`], as it costs a dense eigenproblem. The accessors take the
+//! rotor rather than building it again, and position their errors, like [`ModelFile::build`],
+//! in the text of [`ModelFile::to_toml_string`].
 
 mod bearing;
 mod constraint;
+mod damping;
+mod load;
 mod magnetic;
 mod mass;
 mod material;
@@ -111,14 +133,18 @@ mod source;
 
 pub use bearing::{Coefficient, LinearBearingEntry};
 pub use constraint::{ConstraintEntry, ConstraintKind};
+pub use damping::{DampingBasis, RayleighDampingEntry};
+pub use load::{ThermalEntry, ThermalMomentEntry, UnbalanceEntry};
 pub use magnetic::{ActuatorEntry, ControllerEntry, MagneticBearingEntry};
 pub use mass::{DiskEntry, PointMassEntry};
 pub use material::{MaterialEntry, TableEntry};
 pub use shaft::ShaftEntry;
 
+use crate::damping::{RayleighBasis, RayleighDamping};
 use crate::element::BeamTheory;
 use crate::error::{Error, Result};
-use crate::model::{Location, Rotor, RotorBuilder};
+use crate::load::{ThermalLoad, UnbalanceLoad};
+use crate::model::{GlobalMatrix, Location, Rotor, RotorBuilder};
 use crate::support::Support;
 use serde::{Deserialize, Serialize};
 use source::{FileError, KeyPath};
@@ -169,6 +195,20 @@ pub struct ModelFile {
     /// `[[constraint]]`: fixed DOFs.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub constraint: Vec<ConstraintEntry>,
+    /// `[[unbalance]]`: unbalances, the load of [`ModelFile::unbalance_load`].
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unbalance: Vec<UnbalanceEntry>,
+    /// `[[thermal_moment]]`: sectional thermal moments, the load of
+    /// [`ModelFile::thermal_load`].
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub thermal_moment: Vec<ThermalMomentEntry>,
+    /// `[thermal]`: the model and frame of the thermal load.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thermal: Option<ThermalEntry>,
+    /// `[rayleigh_damping]`: the damping of [`ModelFile::rayleigh_damping`] and
+    /// [`ModelFile::damping_matrix`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rayleigh_damping: Option<RayleighDampingEntry>,
 }
 
 impl ModelFile {
@@ -179,7 +219,9 @@ impl ModelFile {
     /// key, a missing required key, a value of the wrong type, or a value the model rejects.
     pub fn from_toml_str(text: &str) -> Result<Self> {
         let file: Self = toml::from_str(text).map_err(|e| source::parse_error(text, &e))?;
-        file.assemble().map_err(|e| e.locate(text))?;
+        file.assemble()
+            .and_then(|(_, rotor)| file.check_loads(&rotor))
+            .map_err(|e| e.locate(text))?;
         Ok(file)
     }
 
@@ -230,6 +272,70 @@ impl ModelFile {
         self.assemble()
             .map(|(_, rotor)| rotor)
             .map_err(|e| self.locate(&e))
+    }
+
+    /// The `[[unbalance]]` entries as a load on `rotor`, the rotor of this file
+    /// ([`build`](ModelFile::build)); `None` if the file has none.
+    ///
+    /// # Errors
+    /// [`Error::ModelFile`] for an invalid entry (a node out of range of `rotor`, a position
+    /// that is not a node, a non-finite value, both or neither of the alternative keys),
+    /// positioned in the text of [`ModelFile::to_toml_string`]. A file read with
+    /// [`ModelFile::from_toml_str`] or [`ModelFile::from_path`] has been checked already: its
+    /// load does not fail on its own rotor.
+    pub fn unbalance_load(&self, rotor: &Rotor) -> Result<Option<UnbalanceLoad>> {
+        load::unbalance_load(&self.unbalance, rotor).map_err(|e| self.locate(&e))
+    }
+
+    /// The `[[thermal_moment]]` entries as a load on `rotor`, the rotor of this file, with the
+    /// model and frame of `[thermal]`; `None` if the file has no thermal moments.
+    ///
+    /// # Errors
+    /// As [`ModelFile::unbalance_load`]; also a node given twice.
+    pub fn thermal_load(&self, rotor: &Rotor) -> Result<Option<ThermalLoad>> {
+        load::thermal_load(&self.thermal_moment, self.thermal.as_ref(), rotor)
+            .map_err(|e| self.locate(&e))
+    }
+
+    /// The `[rayleigh_damping]` coefficients and basis on `rotor`, the rotor of this file;
+    /// `None` if the file has no such table. Coefficients given by damping ratios alone are
+    /// computed here, from the undamped modal analysis of `rotor`
+    /// ([`RayleighDamping::from_rotor`]); reading the file checks everything else.
+    ///
+    /// # Errors
+    /// [`Error::ModelFile`] as [`ModelFile::unbalance_load`], and the errors of the modal
+    /// analysis (fewer than two distinct natural frequencies), at the table.
+    pub fn rayleigh_damping(
+        &self,
+        rotor: &Rotor,
+    ) -> Result<Option<(RayleighDamping, RayleighBasis)>> {
+        damping::rayleigh_damping(self.rayleigh_damping.as_ref(), rotor, true)
+            .map_err(|e| self.locate(&e))
+    }
+
+    /// The global damping matrix `η M + β K` of `[rayleigh_damping]`
+    /// ([`RayleighDamping::matrix`]) on `rotor`, the rotor of this file, e.g. for
+    /// [`HarmonicResponse::damping`](crate::HarmonicResponse::damping); `None` without the
+    /// table.
+    ///
+    /// # Errors
+    /// As [`ModelFile::rayleigh_damping`].
+    pub fn damping_matrix(&self, rotor: &Rotor) -> Result<Option<GlobalMatrix>> {
+        let Some(damping) = self.rayleigh_damping(rotor)? else {
+            return Ok(None);
+        };
+        damping::matrix(rotor, damping)
+            .map(Some)
+            .map_err(|e| self.locate(&e))
+    }
+
+    /// Checks the load and damping sections on the file's `rotor`, all but the modal analysis
+    /// of damping ratios without frequencies.
+    fn check_loads(&self, rotor: &Rotor) -> std::result::Result<(), FileError> {
+        load::unbalance_load(&self.unbalance, rotor)?;
+        load::thermal_load(&self.thermal_moment, self.thermal.as_ref(), rotor)?;
+        damping::rayleigh_damping(self.rayleigh_damping.as_ref(), rotor, false)?;
+        Ok(())
     }
 
     /// Positions an error in the text this model writes.
@@ -320,8 +426,19 @@ fn blame(base: RotorBuilder, items: &[Item], error: &Error) -> FileError {
             Err(e) => Some(e),
         }
     };
-    // The first `lo` entries build, all of them (`hi`) fail.
-    let (mut lo, mut hi) = (0, items.len());
+    match first_failure(items.len(), failure) {
+        Some((i, e)) => FileError::from_error(&items[i].path, &e),
+        None => FileError::from_error(&KeyPath::root(), error),
+    }
+}
+
+/// The first of `len` entries whose addition fails, with its error: the index `n − 1` of the
+/// smallest `n` ≥ 1 with `failure(n)` an error, where `failure(n)` is that of the first `n`
+/// entries, none for `n = 0`, and every `n` beyond a failing one fails too. Found by
+/// bisection; `None` if all `len` entries do not fail.
+fn first_failure(len: usize, failure: impl Fn(usize) -> Option<Error>) -> Option<(usize, Error)> {
+    // The first `lo` entries pass, all of them (`hi`) fail.
+    let (mut lo, mut hi) = (0, len);
     while hi - lo > 1 {
         let mid = lo + (hi - lo) / 2;
         if failure(mid).is_some() {
@@ -330,10 +447,8 @@ fn blame(base: RotorBuilder, items: &[Item], error: &Error) -> FileError {
             lo = mid;
         }
     }
-    match (failure(hi), hi.checked_sub(1).and_then(|i| items.get(i))) {
-        (Some(e), Some(item)) => FileError::from_error(&item.path, &e),
-        _ => FileError::from_error(&KeyPath::root(), error),
-    }
+    let index = hi.checked_sub(1)?;
+    failure(hi).map(|e| (index, e))
 }
 
 /// What an entry adds to the builder.
@@ -395,6 +510,11 @@ fn support_at(at: Location, sensor_node: Option<usize>, support: Arc<dyn Support
 /// Both of two alternative keys `a` and `b` of the table at `path` are given (reported at `b`).
 fn both(path: &KeyPath, a: &str, b: &'static str) -> FileError {
     FileError::at(path.key(b), format!("give `{a}` or `{b}`, not both"))
+}
+
+/// Key `a` of the table at `path` is given without key `b`, which goes with it.
+fn needs(path: &KeyPath, a: &str, b: &str) -> FileError {
+    FileError::at(path.clone(), format!("`{a}` needs `{b}`"))
 }
 
 /// Neither of two alternative keys of the table at `path` is given.
