@@ -2,7 +2,12 @@
 //! against closed forms, the documented keys, and its errors (docs/cli.md).
 
 use crate::common::rel;
-use rotordyn::ModelFile;
+use num_complex::Complex64;
+use rotordyn::post::Ellipse;
+use rotordyn::{
+    Dof, HarmonicResponse, ModelFile, RayleighBasis, RayleighDamping, Unbalance, UnbalanceLoad,
+    paper,
+};
 use serde_json::Value;
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -445,4 +450,271 @@ fn a_single_speed_campbell_is_start_alone() {
         1
     );
     assert!(json["critical_speeds"].as_array().unwrap().is_empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// rotordyn unbalance
+
+/// Asserts that the Bode data and orbits of the JSON node `json` are those of the library's
+/// response `responses` (one per speed) at `node`, to 1e-12.
+#[track_caller]
+fn assert_response_node(json: &Value, node: usize, speeds: &[f64], responses: &[Vec<Complex64>]) {
+    assert_keys(json, &["node", "z", "x", "y", "orbit"]);
+    assert_eq!(json["node"], node);
+    let close = |json: &Value, want: f64, what: &str| {
+        let got = number(json);
+        assert!(
+            rel(got, want, 1e-300) < 1e-12,
+            "node {node} {what}: {got} vs {want}"
+        );
+    };
+    let close_angle = |json: &Value, want: f64, what: &str| {
+        let got = number(json);
+        assert!(
+            (got - want).abs() < 1e-12,
+            "node {node} {what}: {got} vs {want}"
+        );
+    };
+    for (key, dof) in [("x", Dof::X), ("y", Dof::Y)] {
+        assert_keys(&json[key], &["amplitude", "phase"]);
+        for (s, q) in responses.iter().enumerate() {
+            let q = q[dof.global(node)];
+            close(&json[key]["amplitude"][s], q.norm(), "amplitude");
+            close_angle(&json[key]["phase"][s], q.arg(), "phase");
+        }
+        assert_eq!(
+            json[key]["amplitude"].as_array().unwrap().len(),
+            speeds.len()
+        );
+    }
+    let orbit = &json["orbit"];
+    assert_keys(
+        orbit,
+        &[
+            "major",
+            "minor",
+            "orientation",
+            "forward_radius",
+            "backward_radius",
+            "whirl",
+        ],
+    );
+    for (s, (q, &speed)) in responses.iter().zip(speeds).enumerate() {
+        let e = Ellipse::from_amplitudes(q[Dof::X.global(node)], q[Dof::Y.global(node)]);
+        close(&orbit["major"][s], e.major, "major");
+        close(&orbit["minor"][s], e.minor, "minor");
+        close_angle(&orbit["orientation"][s], e.orientation, "orientation");
+        close(
+            &orbit["forward_radius"][s],
+            e.forward_radius,
+            "forward radius",
+        );
+        close(
+            &orbit["backward_radius"][s],
+            e.backward_radius,
+            "backward radius",
+        );
+        // The amplitudes are those of e^{jΩt}: the ellipse's sense is relative to the spin.
+        assert_eq!(orbit["whirl"][s], e.whirl.name(), "speed {speed}");
+    }
+}
+
+#[test]
+fn unbalance_of_the_paper_rotor_is_the_library_response() {
+    let json = run_json("unbalance", "paper_rotor.toml", &["--speeds", "200:2000:4"]);
+    assert_keys(
+        &json,
+        &["model", "speeds", "unbalances", "damping", "nodes"],
+    );
+    assert_eq!(
+        json["model"].as_str().unwrap(),
+        model_path("paper_rotor.toml").to_str().unwrap()
+    );
+    let speeds = [200.0, 800.0, 1400.0, 2000.0];
+    assert_eq!(numbers(&json["speeds"]), speeds);
+    assert!(json["damping"].is_null());
+
+    // The library: the paper rotor and its unbalance, built in code.
+    let rotor = paper::rotor(3.0).unwrap();
+    let unbalance = paper::unbalance(&rotor).unwrap();
+    let responses = HarmonicResponse::new(&rotor)
+        .unwrap()
+        .unbalance_sweep(&unbalance, &speeds)
+        .unwrap();
+    let unbalances = json["unbalances"].as_array().unwrap();
+    assert_eq!(unbalances.len(), 1);
+    assert_keys(&unbalances[0], &["node", "magnitude", "phase"]);
+    assert_eq!(unbalances[0]["node"], paper::DISK_NODE);
+    assert_eq!(
+        number(&unbalances[0]["magnitude"]),
+        unbalance.unbalances()[0].magnitude
+    );
+    assert_eq!(number(&unbalances[0]["phase"]), 0.0);
+
+    // By default the unbalance and disk (7) and the bearings (4, 9).
+    let nodes = json["nodes"].as_array().unwrap();
+    let ids: Vec<u64> = nodes.iter().map(|n| n["node"].as_u64().unwrap()).collect();
+    assert_eq!(ids, [4, 7, 9]);
+    for (json, node) in nodes.iter().zip([4, 7, 9]) {
+        assert_response_node(json, node, &speeds, &responses);
+        assert!(rel(number(&json["z"]), rotor.node_positions()[node], 1.0) < 1e-15);
+    }
+}
+
+#[test]
+fn unbalance_uses_the_rayleigh_damping_and_the_chosen_nodes() {
+    let json = run_json(
+        "unbalance",
+        "overhung_rotor.toml",
+        &["--speeds", "100:1500:3", "--node", "11", "--node", "5"],
+    );
+    let speeds = [100.0, 800.0, 1500.0];
+    // The library, from the file's values.
+    let file = ModelFile::from_path(model_path("overhung_rotor.toml")).unwrap();
+    let rotor = file.build().unwrap();
+    let (damping, _) = RayleighDamping::from_rotor(&rotor, 500.0, 0.02, 0.02).unwrap();
+    let unbalance = UnbalanceLoad::new(
+        &rotor,
+        vec![
+            Unbalance::disk(11, 11.5, 2e-5, 0.0),
+            Unbalance {
+                node: 0,
+                magnitude: 4e-5,
+                phase: PI / 2.0,
+            },
+        ],
+    )
+    .unwrap();
+    let c = damping.matrix(&rotor, RayleighBasis::Structural).unwrap();
+    let responses = HarmonicResponse::new(&rotor)
+        .unwrap()
+        .damping(&c)
+        .unwrap()
+        .unbalance_sweep(&unbalance, &speeds)
+        .unwrap();
+
+    assert_keys(
+        &json["damping"],
+        &["eta", "beta", "basis", "basis_frequency"],
+    );
+    assert!(rel(number(&json["damping"]["eta"]), damping.eta, 1e-300) < 1e-12);
+    assert!(rel(number(&json["damping"]["beta"]), damping.beta, 1e-300) < 1e-12);
+    assert_eq!(json["damping"]["basis"], "structural");
+    assert!(json["damping"]["basis_frequency"].is_null());
+    assert_eq!(json["unbalances"].as_array().unwrap().len(), 2);
+    let nodes = json["nodes"].as_array().unwrap();
+    assert_eq!(nodes.len(), 2);
+    assert_response_node(&nodes[0], 11, &speeds, &responses);
+    assert_response_node(&nodes[1], 5, &speeds, &responses);
+}
+
+/// The Jeffcott rotor with an unbalance at its disk.
+fn unbalanced_jeffcott() -> TempModel {
+    let text = std::fs::read_to_string(model_path("jeffcott_rotor.toml")).unwrap();
+    TempModel::new(
+        "unbalanced-jeffcott",
+        &format!("{text}\n[[unbalance]]\nnode = 5\nmagnitude = 1e-4\n"),
+    )
+}
+
+#[test]
+fn unbalance_orbits_of_an_isotropic_rotor_are_forward_circles_at_either_spin() {
+    let model = unbalanced_jeffcott();
+    for speeds in ["100:500:3", "-500:-100:3"] {
+        let out = run(&["unbalance", model.path(), "--speeds", speeds]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+        let nodes = json["nodes"].as_array().unwrap();
+        let ids: Vec<u64> = nodes.iter().map(|n| n["node"].as_u64().unwrap()).collect();
+        assert_eq!(ids, [0, 5, 10]);
+        let disk = &nodes[1];
+        for s in 0..3 {
+            let orbit = &disk["orbit"];
+            assert!(rel(number(&orbit["minor"][s]), number(&orbit["major"][s]), 1.0) < 1e-9);
+            assert!(number(&orbit["backward_radius"][s]) < 1e-9 * number(&orbit["major"][s]));
+            assert_eq!(orbit["whirl"][s], "forward", "{speeds}");
+            // Y = −j X: y lags x by a quarter of a turn of the spin (phases of e^{jΩt}).
+            let lag = number(&disk["x"]["phase"][s]) - number(&disk["y"]["phase"][s]);
+            let lag = (lag - PI / 2.0 + PI).rem_euclid(2.0 * PI) - PI;
+            assert!(lag.abs() < 1e-9, "{speeds}: {lag}");
+        }
+    }
+}
+
+#[test]
+fn unbalance_errors_have_their_exit_codes() {
+    let jeffcott = model_path("jeffcott_rotor.toml");
+    let jeffcott = jeffcott.to_str().unwrap();
+    // Model and analysis errors: exit code 1.
+    assert_fails(
+        &["unbalance", jeffcott, "--speeds", "0:100:2"],
+        1,
+        "has no [[unbalance]]",
+    );
+    let model = unbalanced_jeffcott();
+    assert_fails(
+        &[
+            "unbalance",
+            model.path(),
+            "--speeds",
+            "0:100:2",
+            "--node",
+            "11",
+        ],
+        1,
+        "rotordyn: --node: node 11 is out of range (the model has 11 nodes, 0..11)",
+    );
+    let paper = model_path("paper_rotor.toml");
+    assert_fails(
+        &["unbalance", paper.to_str().unwrap(), "--speeds", "0:100:2"],
+        1,
+        "rotordyn: unbalance response of",
+    );
+    let bad = TempModel::new(
+        "bad-unbalance",
+        &format!(
+            "{}\n[[unbalance]]\nnode = 5\nmass = 1.0\n",
+            std::fs::read_to_string(model_path("jeffcott_rotor.toml")).unwrap()
+        ),
+    );
+    assert_fails(
+        &["unbalance", bad.path(), "--speeds", "0:100:2"],
+        1,
+        "unbalance[0]: `mass` needs `eccentricity`",
+    );
+    // Usage errors: exit code 2.
+    assert_fails(&["unbalance", model.path()], 2, "--speeds");
+    assert_fails(
+        &["unbalance", model.path(), "--speeds", "5:1:3"],
+        2,
+        "must be less than STOP",
+    );
+    assert_fails(
+        &[
+            "unbalance",
+            model.path(),
+            "--speeds",
+            "0:1:2",
+            "--node",
+            "-1",
+        ],
+        2,
+        "unexpected argument '-1'",
+    );
+    assert_fails(
+        &[
+            "unbalance",
+            model.path(),
+            "--speeds",
+            "0:1:2",
+            "--node",
+            "disk",
+        ],
+        2,
+        "--node",
+    );
 }

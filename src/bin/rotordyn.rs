@@ -4,6 +4,7 @@
 //! rotordyn static   MODEL [--frozen-at W]
 //! rotordyn modal    MODEL --speed W [--modes N] [--policy P]
 //! rotordyn campbell MODEL --speeds START:STOP:N [--order S]... [--modes N] [--policy P]
+//! rotordyn unbalance MODEL --speeds START:STOP:N [--node K]...
 //! ```
 //!
 //! A thin layer over the library (feature `cli`): parse the arguments, read the model file
@@ -15,9 +16,12 @@
 //! the analysis succeeded.
 
 use clap::{Parser, Subcommand, ValueEnum};
+use num_complex::Complex64;
+use rotordyn::post::Ellipse;
 use rotordyn::{
-    Campbell, CampbellDiagram, Modal, ModalSolution, ModelFile, Rotor, StaticSolution,
-    StaticSupportModel, Statics, SupportPolicy,
+    Campbell, CampbellDiagram, Dof, HarmonicResponse, Modal, ModalSolution, ModelFile,
+    RayleighBasis, RayleighDamping, Rotor, StaticSolution, StaticSupportModel, Statics,
+    SupportPolicy, UnbalanceLoad,
 };
 use serde::Serialize;
 use std::io::Write;
@@ -81,6 +85,20 @@ enum Command {
         /// How frequency-dependent supports are evaluated.
         #[arg(long, value_enum, default_value_t = Policy::Exact)]
         policy: Policy,
+    },
+    /// Synchronous unbalance response: the steady state under the model's [[unbalance]] at
+    /// each speed (Bode data and orbit ellipses), with its [rayleigh_damping] if any.
+    Unbalance {
+        /// The model file (TOML), with at least one [[unbalance]].
+        model: PathBuf,
+        /// N equally spaced spin speeds from START to STOP [rad/s], both included (N = 1: START
+        /// alone).
+        #[arg(long, value_name = "START:STOP:N", value_parser = speed_range, allow_hyphen_values = true)]
+        speeds: Speeds,
+        /// A node to report (repeat for several); default: the nodes of the unbalances, disks
+        /// and supports (actuators and sensors), in increasing order.
+        #[arg(long = "node", value_name = "K")]
+        nodes: Vec<usize>,
     },
 }
 
@@ -289,6 +307,60 @@ struct CriticalSpeedOutput {
     whirl: &'static str,
 }
 
+#[derive(Serialize)]
+struct UnbalanceOutput {
+    /// The model file, as given on the command line.
+    model: String,
+    speeds: Vec<Option<f64>>,
+    unbalances: Vec<UnbalanceItemOutput>,
+    damping: Option<DampingOutput>,
+    nodes: Vec<ResponseNodeOutput>,
+}
+
+#[derive(Serialize)]
+struct UnbalanceItemOutput {
+    node: usize,
+    magnitude: Option<f64>,
+    phase: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct DampingOutput {
+    eta: Option<f64>,
+    beta: Option<f64>,
+    /// `"structural"` or `"with_supports_at"`.
+    basis: &'static str,
+    /// The frequency of `"with_supports_at"` [rad/s], else null.
+    basis_frequency: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct ResponseNodeOutput {
+    node: usize,
+    z: Option<f64>,
+    x: BodeOutput,
+    y: BodeOutput,
+    orbit: OrbitOutput,
+}
+
+/// `q(t) = amplitude cos(Ωt + phase)` at each speed.
+#[derive(Serialize)]
+struct BodeOutput {
+    amplitude: Vec<Option<f64>>,
+    phase: Vec<Option<f64>>,
+}
+
+/// The orbit ellipse at each speed.
+#[derive(Serialize)]
+struct OrbitOutput {
+    major: Vec<Option<f64>>,
+    minor: Vec<Option<f64>>,
+    orientation: Vec<Option<f64>>,
+    forward_radius: Vec<Option<f64>>,
+    backward_radius: Vec<Option<f64>>,
+    whirl: Vec<&'static str>,
+}
+
 fn static_output(rotor: &Rotor, frozen_at: Option<f64>, solution: &StaticSolution) -> StaticOutput {
     let nodes = solution
         .displacements
@@ -401,18 +473,144 @@ fn campbell_output(orders: &[f64], policy: Policy, diagram: &CampbellDiagram) ->
     }
 }
 
+/// The Bode data of one DOF: `amplitudes[s]` at each speed.
+fn bode_output(amplitudes: impl Iterator<Item = Complex64> + Clone) -> BodeOutput {
+    BodeOutput {
+        amplitude: amplitudes.clone().map(|q| json_number(q.norm())).collect(),
+        phase: amplitudes.map(|q| json_number(q.arg())).collect(),
+    }
+}
+
+fn response_node_output(
+    rotor: &Rotor,
+    node: usize,
+    responses: &[Vec<Complex64>],
+) -> ResponseNodeOutput {
+    let dof = |d: Dof| responses.iter().map(move |q| q[d.global(node)]);
+    let ellipses: Vec<Ellipse> = dof(Dof::X)
+        .zip(dof(Dof::Y))
+        .map(|(x, y)| Ellipse::from_amplitudes(x, y))
+        .collect();
+    let field = |f: fn(&Ellipse) -> f64| ellipses.iter().map(|e| json_number(f(e))).collect();
+    ResponseNodeOutput {
+        node,
+        z: json_number(rotor.node_positions()[node]),
+        x: bode_output(dof(Dof::X)),
+        y: bode_output(dof(Dof::Y)),
+        orbit: OrbitOutput {
+            major: field(|e| e.major),
+            minor: field(|e| e.minor),
+            orientation: field(|e| e.orientation),
+            forward_radius: field(|e| e.forward_radius),
+            backward_radius: field(|e| e.backward_radius),
+            // The amplitudes are those of e^{jΩt}, Ω the signed spin: the ellipse's sense is
+            // relative to the spin (forward: turning with it), for either sign of Ω.
+            whirl: ellipses.iter().map(|e| e.whirl.name()).collect(),
+        },
+    }
+}
+
+fn damping_output((damping, basis): (RayleighDamping, RayleighBasis)) -> DampingOutput {
+    let (name, frequency) = match basis {
+        RayleighBasis::WithSupportsAt { frequency } => ("with_supports_at", Some(frequency)),
+        _ => ("structural", None),
+    };
+    DampingOutput {
+        eta: json_number(damping.eta),
+        beta: json_number(damping.beta),
+        basis: name,
+        basis_frequency: frequency.and_then(json_number),
+    }
+}
+
+/// The nodes reported by default: those of the unbalances, disks and supports (actuators and
+/// sensors), in increasing order.
+fn default_nodes(rotor: &Rotor, unbalance: &UnbalanceLoad) -> Vec<usize> {
+    let mut nodes: Vec<usize> = unbalance
+        .unbalances()
+        .iter()
+        .map(|u| u.node)
+        .chain(rotor.disks().iter().map(|d| d.node))
+        .chain(
+            rotor
+                .supports()
+                .iter()
+                .flat_map(|s| [s.node, s.sensor_node]),
+        )
+        .collect();
+    nodes.sort_unstable();
+    nodes.dedup();
+    nodes
+}
+
+fn unbalance_output(
+    model: &Path,
+    speeds: &[f64],
+    requested: &[usize],
+) -> Result<UnbalanceOutput, String> {
+    let (file, rotor) = load(model)?;
+    let in_file = |e: rotordyn::Error| format!("{}: {e}", model.display());
+    let unbalance = file
+        .unbalance_load(&rotor)
+        .map_err(in_file)?
+        .ok_or_else(|| {
+            format!(
+                "{}: the model has no [[unbalance]]: nothing to respond to",
+                model.display()
+            )
+        })?;
+    let damping = file.rayleigh_damping(&rotor).map_err(in_file)?;
+    let nodes = if requested.is_empty() {
+        default_nodes(&rotor, &unbalance)
+    } else {
+        requested
+            .iter()
+            .map(|&k| rotor.node_at(k, "--node"))
+            .collect::<rotordyn::Result<_>>()
+            .map_err(|e| e.to_string())?
+    };
+    let analysis_error =
+        |e: rotordyn::Error| format!("unbalance response of {}: {e}", model.display());
+    let mut response = HarmonicResponse::new(&rotor).map_err(analysis_error)?;
+    if let Some((damping, basis)) = damping {
+        let c = damping.matrix(&rotor, basis).map_err(analysis_error)?;
+        response = response.damping(&c).map_err(analysis_error)?;
+    }
+    let responses = response
+        .unbalance_sweep(&unbalance, speeds)
+        .map_err(analysis_error)?;
+    Ok(UnbalanceOutput {
+        model: model.display().to_string(),
+        speeds: json_numbers(speeds),
+        unbalances: unbalance
+            .unbalances()
+            .iter()
+            .map(|u| UnbalanceItemOutput {
+                node: u.node,
+                magnitude: json_number(u.magnitude),
+                phase: json_number(u.phase),
+            })
+            .collect(),
+        damping: damping.map(damping_output),
+        nodes: nodes
+            .into_iter()
+            .map(|node| response_node_output(&rotor, node, &responses))
+            .collect(),
+    })
+}
+
 // --- Running ----------------------------------------------------------------------------------
 
 /// Reads and builds the model; the message names the file.
-fn load(path: &Path) -> Result<Rotor, String> {
+fn load(path: &Path) -> Result<(ModelFile, Rotor), String> {
     let describe = |e: rotordyn::Error| match e {
         // Already names the path.
         rotordyn::Error::Io { .. } => e.to_string(),
         _ => format!("{}: {e}", path.display()),
     };
-    ModelFile::from_path(path)
-        .and_then(|file| file.build())
-        .map_err(describe)
+    let file = ModelFile::from_path(path).map_err(describe)?;
+    let rotor = file.build().map_err(describe)?;
+    Ok((file, rotor))
 }
 
 /// The result of one subcommand, as written to stdout.
@@ -422,13 +620,14 @@ enum Output {
     Static(StaticOutput),
     Modal(ModalOutput),
     Campbell(CampbellOutput),
+    Unbalance(UnbalanceOutput),
 }
 
 /// Runs the command: its output, or the message of what went wrong.
 fn run(command: &Command) -> Result<Output, String> {
     Ok(match command {
         Command::Static { model, frozen_at } => {
-            let rotor = load(model)?;
+            let (_, rotor) = load(model)?;
             let support_model = match frozen_at {
                 Some(frequency) => StaticSupportModel::FrozenAt {
                     frequency: *frequency,
@@ -447,7 +646,7 @@ fn run(command: &Command) -> Result<Output, String> {
             modes,
             policy,
         } => {
-            let rotor = load(model)?;
+            let (_, rotor) = load(model)?;
             let solution = Modal::new(&rotor)
                 .speed(*speed)
                 .modes(*modes)
@@ -463,7 +662,7 @@ fn run(command: &Command) -> Result<Output, String> {
             modes,
             policy,
         } => {
-            let rotor = load(model)?;
+            let (_, rotor) = load(model)?;
             let diagram = Campbell::new(&rotor)
                 .speeds(speeds.0.clone())
                 .orders(orders)
@@ -473,6 +672,11 @@ fn run(command: &Command) -> Result<Output, String> {
                 .map_err(|e| format!("campbell analysis of {}: {e}", model.display()))?;
             Output::Campbell(campbell_output(orders, *policy, &diagram))
         }
+        Command::Unbalance {
+            model,
+            speeds,
+            nodes,
+        } => Output::Unbalance(unbalance_output(model, &speeds.0, nodes)?),
     })
 }
 
