@@ -13,7 +13,10 @@ fn steel(alpha: f64) -> Material {
 fn a_linear_transverse_gradient_gives_the_curvature_alpha_delta_t_over_d() {
     let alpha = 1.2e-5;
     let m = steel(alpha);
-    for section in [CircularSection::solid(0.04), CircularSection::hollow(0.05, 0.03)] {
+    for section in [
+        CircularSection::solid(0.04),
+        CircularSection::hollow(0.05, 0.03),
+    ] {
         let d = section.outer_diameter;
         let direction = 0.7;
         let field = SectionField::transverse(150.0, 20.0, d, direction).unwrap();
@@ -44,7 +47,11 @@ fn constant_properties_reduce_to_e_alpha_times_the_first_moment_of_temperature()
         .section(&m, &section, 0.0, &field)
         .unwrap();
     let exact = m.youngs_modulus * alpha * b * PI * radius.powi(6) / 8.0;
-    assert!((s.moment.m_x - exact).abs() < 1e-12 * exact, "{} vs {exact}", s.moment.m_x);
+    assert!(
+        (s.moment.m_x - exact).abs() < 1e-12 * exact,
+        "{} vs {exact}",
+        s.moment.m_x
+    );
     assert!(s.moment.m_y.abs() < 1e-12 * exact);
     // Too few angular points cannot represent sin⁴θ: the quadrature order is what it says.
     let coarse = ThermalSections::new(20.0).quadrature(SectionQuadrature {
@@ -76,7 +83,11 @@ fn temperature_dependent_modulus_and_expansion_are_interpolated() {
         .section(&m, &section, 0.0, &field)
         .unwrap();
     let yc = (-1e8) * g * section.second_moment() / (175e9 * section.area());
-    assert!((s.centroid[1] - yc).abs() < 1e-12 * yc.abs(), "{:?} vs {yc}", s.centroid);
+    assert!(
+        (s.centroid[1] - yc).abs() < 1e-12 * yc.abs(),
+        "{:?} vs {yc}",
+        s.centroid
+    );
 }
 
 #[test]
@@ -126,7 +137,10 @@ fn a_hot_plus_y_side_bows_a_stepped_shaft_toward_plus_y_by_kappa_l_squared_over_
         .thermal_load(&rotor, &field)
         .unwrap();
     let ends = load.element_moments();
-    assert!(ends[2][1].m_x < ends[3][0].m_x, "the moment jumps at the step");
+    assert!(
+        ends[2][1].m_x < ends[3][0].m_x,
+        "the moment jumps at the step"
+    );
     let solution = Statics::new(&rotor)
         .gravity(false)
         .load_vector_term(load.vector(&rotor))
@@ -138,7 +152,10 @@ fn a_hot_plus_y_side_bows_a_stepped_shaft_toward_plus_y_by_kappa_l_squared_over_
     for (node, &z) in rotor.node_positions().iter().enumerate() {
         let y = solution.displacements[node][1];
         let exact = kappa * z * (l - z) / 2.0;
-        assert!((y - exact).abs() < 1e-9 * kappa * l * l, "node {node}: {y} vs {exact}");
+        assert!(
+            (y - exact).abs() < 1e-9 * kappa * l * l,
+            "node {node}: {y} vs {exact}"
+        );
     }
     for f in &solution.support_forces {
         assert!(f[1].abs() < 1e-6, "{f:?}");
@@ -167,7 +184,10 @@ fn fitted_points_recover_a_linear_field_and_name_thin_stations() {
     for &z in &stations {
         assert!((field.mean_at(z) - (100.0 + 3.0 * z)).abs() < 1e-9);
         let g = field.gradient_at(z);
-        assert!((g[0] - 400.0).abs() < 1e-7 && (g[1] + 250.0).abs() < 1e-7, "{g:?}");
+        assert!(
+            (g[0] - 400.0).abs() < 1e-7 && (g[1] + 250.0).abs() < 1e-7,
+            "{g:?}"
+        );
     }
     // A station with no points near it, and one whose points lie on one line.
     let err = SectionField::fit_points(&points, &[0.0, 0.05], 0.005).unwrap_err();
@@ -208,13 +228,21 @@ fn bad_thermal_input_is_a_named_error() {
     assert!(err.to_string().contains("thermal_expansion"), "{err}");
     let m = steel(1e-5);
     let nan = |_r: f64, _t: f64, _z: f64| f64::NAN;
-    assert!(ThermalSections::new(20.0).section(&m, &section, 0.0, &nan).is_err());
+    assert!(
+        ThermalSections::new(20.0)
+            .section(&m, &section, 0.0, &nan)
+            .is_err()
+    );
     let bad_q = ThermalSections::new(20.0).quadrature(SectionQuadrature {
         radial: 0,
         angular: 8,
     });
     assert!(bad_q.section(&m, &section, 0.0, &field).is_err());
-    assert!(ThermalSections::new(f64::NAN).section(&m, &section, 0.0, &field).is_err());
+    assert!(
+        ThermalSections::new(f64::NAN)
+            .section(&m, &section, 0.0, &field)
+            .is_err()
+    );
     assert!(SectionField::transverse(20.0, 1.0, -0.04, 0.0).is_err());
 }
 
@@ -229,12 +257,17 @@ fn csv_files_are_read_with_located_errors() {
         std::fs::write(&p, text).unwrap();
         p
     };
-    let ok = write("points.csv", "Z, x, y, Temperature, id\n0.1, 0.0, 0.01, 85.5, 7\n0.1, 0.01, 0.0, 80, 8\n");
+    let ok = write(
+        "points.csv",
+        "Z, x, y, Temperature, id\n0.1, 0.0, 0.01, 85.5, 7\n0.1, 0.01, 0.0, 80, 8\n",
+    );
     let points = read_temperature_points(&ok).unwrap();
     assert_eq!(points, vec![[0.0, 0.01, 0.1, 85.5], [0.01, 0.0, 0.1, 80.0]]);
     let missing = write("missing.csv", "x,y,temperature\n0,0,1\n");
     match read_temperature_points(&missing) {
-        Err(Error::DataFile { line: 1, message, .. }) => assert!(message.contains("`z`")),
+        Err(Error::DataFile {
+            line: 1, message, ..
+        }) => assert!(message.contains("`z`")),
         other => panic!("{other:?}"),
     }
     let nan = write("nan.csv", "x,y,z,temperature\n0,0,0,1\n0,0,0,NaN\n");
@@ -243,7 +276,10 @@ fn csv_files_are_read_with_located_errors() {
         Err(Error::DataFile { line: 3, .. })
     ));
     let empty = write("empty.csv", "z,m_x,m_y\n");
-    assert!(matches!(read_thermal_moments(&empty), Err(Error::DataFile { line: 0, .. })));
+    assert!(matches!(
+        read_thermal_moments(&empty),
+        Err(Error::DataFile { line: 0, .. })
+    ));
     let moments = write("moments.csv", "z,m_x,m_y\n0.0,1.5,-2\n0.2,3,0\n");
     let m = read_thermal_moments(&moments).unwrap();
     assert_eq!(m[1].1, ThermalMoment { m_x: 3.0, m_y: 0.0 });

@@ -1,9 +1,10 @@
 //! The Newmark-β integrator; the scheme is documented in [`crate::integrate`].
 
+use super::{check_vector, harmonic_solve};
 use crate::error::{Error, Result};
 use crate::linalg::{Factorization, Workspace, band_suits, bandwidths};
 use crate::model::GlobalMatrix;
-use faer::sparse::{SparseColMat, Triplet};
+use crate::model::dof::linear_combination;
 use num_complex::Complex64;
 
 /// An external load `f(t)`.
@@ -360,10 +361,13 @@ impl Newmark {
                 reason: "is out of range (must be < the number of DOFs)",
             });
         }
-        let effective = add3(
-            (1.0, &self.m),
-            (gamma * dt, &self.c),
-            (beta * dt * dt, &self.k),
+        let effective = linear_combination(
+            n,
+            &[
+                (1.0, &self.m),
+                (gamma * dt, &self.c),
+                (beta * dt * dt, &self.k),
+            ],
         )?;
         let lu = Factorization::new(
             &effective,
@@ -491,83 +495,30 @@ impl Newmark {
                 Complex64::new(-omega * omega, 0.0),
             )
         };
-        // [A −B; B A] [Xr; Xi] = [f_c; −f_s], A + iB = K + s_v C + s_a M.
-        let mut t = Vec::new();
-        let mut push = |a: &GlobalMatrix, s: Complex64| {
-            for j in 0..n {
-                for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
-                    let (re, im) = (s.re * v, s.im * v);
-                    t.push(Triplet::new(i, j, re));
-                    t.push(Triplet::new(i + n, j + n, re));
-                    t.push(Triplet::new(i, j + n, -im));
-                    t.push(Triplet::new(i + n, j, im));
-                }
-            }
+        let load = HarmonicLoad {
+            omega,
+            cos: cos.to_vec(),
+            sin: sin.to_vec(),
         };
-        push(&self.k, Complex64::new(1.0, 0.0));
-        push(&self.c, sv);
-        push(&self.m, sa);
-        let big = SparseColMat::try_new_from_triplets(2 * n, 2 * n, &t).map_err(|e| {
-            Error::Numerical {
-                what: "Newmark steady-state system",
-                reason: format!("{e:?}"),
-            }
-        })?;
-        let mut rhs: Vec<f64> = cos.iter().copied().chain(sin.iter().map(|s| -s)).collect();
-        solve(
-            &big,
+        let terms = [
+            (Complex64::new(1.0, 0.0), &self.k),
+            (sv, &self.c),
+            (sa, &self.m),
+        ];
+        let (xr, xi) = harmonic_solve(
+            &terms,
+            &load,
             "harmonic system K + s C + s² M of the Newmark steady-state start",
-            "undamped resonance at the load frequency",
-            &mut rhs,
         )?;
-        let (xr, xi) = rhs.split_at(n);
         let re = |s: Complex64| -> Vec<f64> {
             xr.iter()
-                .zip(xi)
+                .zip(&xi)
                 .map(|(&r, &i)| (s * Complex64::new(r, i)).re)
                 .collect()
         };
-        Ok((xr.to_vec(), re(sv), re(sa)))
+        let (v, a) = (re(sv), re(sa));
+        Ok((xr, v, a))
     }
-}
-
-fn check_vector(what: &str, x: &[f64], n: usize) -> Result<()> {
-    if x.len() != n {
-        return Err(Error::InvalidParameter {
-            field: format!("{what}: length"),
-            value: x.len() as f64,
-            reason: "must equal the number of DOFs",
-        });
-    }
-    if let Some((i, &v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-        return Err(Error::InvalidParameter {
-            field: format!("{what}: DOF {i}"),
-            value: v,
-            reason: "must be finite",
-        });
-    }
-    Ok(())
-}
-
-/// `Σ s_i A_i` of three square matrices of one order.
-fn add3(
-    a: (f64, &GlobalMatrix),
-    b: (f64, &GlobalMatrix),
-    c: (f64, &GlobalMatrix),
-) -> Result<GlobalMatrix> {
-    let n = a.1.nrows();
-    let mut t = Vec::with_capacity(a.1.compute_nnz() + b.1.compute_nnz() + c.1.compute_nnz());
-    for (s, m) in [a, b, c] {
-        for j in 0..n {
-            for (&i, &v) in m.row_idx_of_col_raw(j).iter().zip(m.val_of_col(j)) {
-                t.push(Triplet::new(i, j, s * v));
-            }
-        }
-    }
-    SparseColMat::try_new_from_triplets(n, n, &t).map_err(|e| Error::Numerical {
-        what: "Newmark effective matrix",
-        reason: format!("{e:?}"),
-    })
 }
 
 /// Solves `a x = b` once: `x` holds `b` on entry; `what`, `hint` as in [`Factorization::new`].

@@ -135,7 +135,7 @@ impl SectionField {
             let scaled = DMatrix::from_fn(a.nrows(), cols, |i, j| a[(i, j)] / norms[j]);
             let svd = scaled.svd(true, true);
             let (max, min) = (svd.singular_values.max(), svd.singular_values.min());
-            if !(min > 1e-9 * max) {
+            if min.is_nan() || min <= 1e-9 * max {
                 return Err(too_few());
             }
             let x = svd.solve(&b, 0.0).map_err(|e| Error::Numerical {
