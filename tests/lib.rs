@@ -17,5 +17,6 @@ mod newmark;
 mod post;
 mod properties;
 mod statics;
+mod thermal_solver;
 mod transient;
 mod trapezoidal;

@@ -22,3 +22,12 @@ impl<F: Fn(f64, f64, f64) -> f64 + Send + Sync> TemperatureField for F {
         self(r, theta, z)
     }
 }
+
+pub mod amb_network;
+pub mod conduction;
+
+pub use amb_network::{AmbStator, AmbientLink, Link, RotorContact, ThermalNetwork};
+pub use conduction::{
+    AxialSection, CellTable, EnergyBalance, Frame, Harmonics, RotorGeometry, SteadyConduction,
+    Surface, ThermalMaterial, ThermalSolution,
+};

@@ -1,0 +1,402 @@
+//! Lumped thermal networks that touch the rotor surface, and the 8-pole radial AMB stator as one
+//! (docs/theory.md §12b).
+//!
+//! A [`ThermalNetwork`] is a set of nodes with heat sources \[W\], conductances \[W/K\] between
+//! nodes, conductances to an ambient temperature \[°C\], and [`RotorContact`]s: conductances
+//! from a node to the rotor's outer surface at one angle θ over an axial strip. The steady
+//! solver ([`SteadyConduction`](super::SteadyConduction)) assembles the networks together with
+//! the rotor's heat conduction, so that the heat reaching the rotor and its circumferential
+//! distribution come out of one solve.
+//!
+//! [`AmbStator`] builds the network of the paper's 8-pole radial AMB stator: per pole a coil
+//! node, a pole-leg node and a back-iron (yoke) segment node, 24 nodes in all.
+
+use crate::error::{Error, Result, finite, non_negative, positive};
+use std::f64::consts::PI;
+
+/// A conductance \[W/K\] between two nodes `a`, `b` of a [`ThermalNetwork`]:
+/// heat from `a` to `b` is `G (T_a − T_b)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Link {
+    /// First node.
+    pub a: usize,
+    /// Second node.
+    pub b: usize,
+    /// Conductance G \[W/K\], ≥ 0.
+    pub conductance: f64,
+}
+
+/// A conductance \[W/K\] from a node to a fixed ambient temperature: heat out of the node is
+/// `G (T − T_amb)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AmbientLink {
+    /// The node.
+    pub node: usize,
+    /// Conductance G \[W/K\], ≥ 0.
+    pub conductance: f64,
+    /// Ambient temperature T_amb \[°C\].
+    pub ambient: f64,
+}
+
+/// A conductance from a network node to the rotor's outer surface at angle `angle` over the
+/// axial strip `[z0, z1]`: heat into the rotor `P = G (T_node − T_s(θ))`.
+///
+/// The conductance is shared among the rotor's outer-surface cell faces in the strip in
+/// proportion to their areas; `T_s(θ) = T0 + Re(T1 e^{iθ})` is the face temperature of the
+/// retained harmonics n = 0, 1 (the cell value, docs/theory.md §12b).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotorContact {
+    /// The network node.
+    pub node: usize,
+    /// Angle θ of the contact \[rad\], from +x toward +y, stator frame.
+    pub angle: f64,
+    /// Total conductance G \[W/K\] of the contact, ≥ 0.
+    pub conductance: f64,
+    /// Axial start of the strip \[m\].
+    pub z0: f64,
+    /// Axial end of the strip \[m\], > `z0`.
+    pub z1: f64,
+}
+
+/// A lumped steady thermal network: nodes with heat sources, links, ambient links and rotor
+/// contacts. Node `i`'s balance is
+/// `Σ_links G (T_j − T_i) + Σ_amb G (T_amb − T_i) + Σ_contacts G (T_s(θ) − T_i) + P_i = 0`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ThermalNetwork {
+    /// Node names (for output), one per node.
+    pub names: Vec<String>,
+    /// Heat generated in each node \[W\].
+    pub heat: Vec<f64>,
+    /// Conductances between nodes.
+    pub links: Vec<Link>,
+    /// Conductances to ambient.
+    pub ambient_links: Vec<AmbientLink>,
+    /// Conductances to the rotor surface.
+    pub contacts: Vec<RotorContact>,
+}
+
+impl ThermalNetwork {
+    /// An empty network.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Number of nodes.
+    pub fn n_nodes(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Adds a node generating `heat` \[W\]; returns its index.
+    pub fn add_node(&mut self, name: impl Into<String>, heat: f64) -> usize {
+        self.names.push(name.into());
+        self.heat.push(heat);
+        self.names.len() - 1
+    }
+
+    /// Adds a conductance `g` \[W/K\] between nodes `a` and `b`.
+    pub fn link(&mut self, a: usize, b: usize, g: f64) {
+        self.links.push(Link {
+            a,
+            b,
+            conductance: g,
+        });
+    }
+
+    /// Adds a conductance `g` \[W/K\] from `node` to the ambient temperature `ambient` \[°C\].
+    pub fn to_ambient(&mut self, node: usize, g: f64, ambient: f64) {
+        self.ambient_links.push(AmbientLink {
+            node,
+            conductance: g,
+            ambient,
+        });
+    }
+
+    /// Adds a contact of conductance `g` \[W/K\] from `node` to the rotor surface at `angle`
+    /// \[rad\] over `[z0, z1]` \[m\].
+    pub fn contact(&mut self, node: usize, angle: f64, g: f64, z0: f64, z1: f64) {
+        self.contacts.push(RotorContact {
+            node,
+            angle,
+            conductance: g,
+            z0,
+            z1,
+        });
+    }
+
+    /// Checks indices and values.
+    ///
+    /// # Errors
+    /// [`Error::NodeOutOfRange`] for a bad node index, [`Error::InvalidParameter`] for a
+    /// negative or non-finite conductance, a non-finite heat, temperature or angle, or an
+    /// empty strip.
+    pub fn validate(&self, what: &str) -> Result<()> {
+        let n = self.n_nodes();
+        if self.heat.len() != n {
+            return Err(Error::InvalidTable {
+                field: format!("{what}: heat"),
+                reason: format!("{} heat values for {n} nodes", self.heat.len()),
+            });
+        }
+        let node = |i: usize, ctx: String| {
+            if i < n {
+                Ok(())
+            } else {
+                Err(Error::NodeOutOfRange {
+                    what: ctx,
+                    node: i,
+                    n_nodes: n,
+                })
+            }
+        };
+        for (i, q) in self.heat.iter().enumerate() {
+            finite(format!("{what}: heat of node {i}"), *q)?;
+        }
+        for (k, l) in self.links.iter().enumerate() {
+            node(l.a, format!("{what}: link {k}"))?;
+            node(l.b, format!("{what}: link {k}"))?;
+            non_negative(format!("{what}: link {k} conductance"), l.conductance)?;
+        }
+        for (k, l) in self.ambient_links.iter().enumerate() {
+            node(l.node, format!("{what}: ambient link {k}"))?;
+            non_negative(
+                format!("{what}: ambient link {k} conductance"),
+                l.conductance,
+            )?;
+            finite(format!("{what}: ambient link {k} ambient"), l.ambient)?;
+        }
+        for (k, c) in self.contacts.iter().enumerate() {
+            node(c.node, format!("{what}: rotor contact {k}"))?;
+            non_negative(
+                format!("{what}: rotor contact {k} conductance"),
+                c.conductance,
+            )?;
+            finite(format!("{what}: rotor contact {k} angle"), c.angle)?;
+            finite(format!("{what}: rotor contact {k} z0"), c.z0)?;
+            positive(
+                format!("{what}: rotor contact {k} strip length"),
+                c.z1 - c.z0,
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// Number of poles (and coils) of [`AmbStator`].
+pub const POLES: usize = 8;
+
+/// The 8-pole radial AMB stator as a lumped thermal network (24 nodes), with the paper's
+/// Table 1 losses and heat-transfer coefficients and our stator dimensions.
+///
+/// The paper gives the pole area A_p = 2.6e-4 m², 160 turns, the air gap δ0 = 0.3 mm and the
+/// rotor journal (shaft) diameter 35 mm, but no coil or stator dimensions; the defaults of
+/// [`AmbStator::paper`] are our plausible choice (every field can be overridden):
+///
+/// | quantity | field | default |
+/// |---|---|---|
+/// | pole width (tangential) w | `pole_width` | 10 mm |
+/// | pole and stack axial length l (A_p = w l = 2.6e-4 m²) | `axial_length` | 26 mm |
+/// | journal radius r_j | `journal_radius` | 17.5 mm |
+/// | air gap δ0 | `air_gap` | 0.3 mm |
+/// | pole leg length (radial) L_p | `leg_length` | 20 mm |
+/// | back-iron thickness t_y | `yoke_thickness` | 10 mm |
+/// | coil build (thickness beside the leg) t_c | `coil_build` | 5 mm |
+/// | coil height (radial) h_c | `coil_height` | 16 mm |
+///
+/// With these, a coil's mean turn is `ℓ_t = 2(w + l) + 4 t_c = 92 mm` and its volume
+/// `V_c = ℓ_t t_c h_c = 7.36e-6 m³` (160 turns of ≈ 0.46 mm² wire with fill factor 1 — the turn
+/// count does not enter the thermal model, the losses are given per volume).
+///
+/// Poles `A1 … A8` sit at `pole_angles` (default: A1 at 67.5°, A2 at 112.5°, then every 45°
+/// counter-clockwise, A3 at 157.5° … A8 at 22.5°): the 8 poles form four horseshoe pairs at
+/// ±22.5° (Table 1's half-angle α) about ±x and ±y, and A1, A2 are the upper (+y) pair, which
+/// carries bias plus the current that holds the rotor against gravity (−y) — our reading of why
+/// Table 1's A1, A2 losses are 25 times the others.
+///
+/// The network (node numbers: coils 0–7, poles 8–15, yoke segments 16–23; docs/theory.md
+/// §12b):
+/// - coil k generates `W_k V_c` \[W\] (Table 1: W_A1 = W_A2 = 4.1e6, W_A3…A8 = 1.65e5 W/m³);
+/// - coil → pole-leg node (mid-leg): conduction through half the coil build,
+///   `G_cp = k_coil · 2(w + l) h_c / (t_c / 2)`;
+/// - coil → ambient: `h_coil · A_cc`, `A_cc = (2(w + l) + 8 t_c) h_c + ℓ_t t_c` (outer side
+///   and the face toward the air gap; the coil base on the back iron is taken adiabatic);
+/// - pole → yoke segment: half leg plus half back iron in series,
+///   `1/G_py = (L_p/2)/(k_s A_p) + (t_y/2)/(k_s A_p)`;
+/// - yoke segment ↔ neighbours (a ring): `G_yy = k_s t_y l / (2π R_m / 8)`, R_m the mean yoke
+///   radius;
+/// - yoke segment → ambient: `h_stator · (2π R_o l + 2π(R_o² − R_i²)) / 8` (outer surface and
+///   both end faces; R_i = r_j + δ0 + L_p, R_o = R_i + t_y);
+/// - pole → rotor surface at the pole angle, over the strip `z_c ± l/2`: half leg and the gap
+///   in series, `1/G_pr = (L_p/2)/(k_s A_p) + 1/(A_p (k_air/δ0 + h_gap))` — conduction across
+///   the gap (k_air = 0.03 W/(m·K), air near 100 °C) in parallel with Table 1's air convection
+///   coefficient h_gap = 15 W/(m²·K).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AmbStator {
+    /// Pole width w (tangential) \[m\].
+    pub pole_width: f64,
+    /// Axial length l of the poles and the lamination stack \[m\].
+    pub axial_length: f64,
+    /// Rotor journal radius r_j \[m\] (sets the stator bore r_j + δ0).
+    pub journal_radius: f64,
+    /// Nominal air gap δ0 \[m\].
+    pub air_gap: f64,
+    /// Radial pole-leg length L_p \[m\].
+    pub leg_length: f64,
+    /// Radial back-iron thickness t_y \[m\].
+    pub yoke_thickness: f64,
+    /// Coil build t_c (thickness of the winding beside the leg) \[m\].
+    pub coil_build: f64,
+    /// Coil height h_c (radial) \[m\].
+    pub coil_height: f64,
+    /// Pole angles θ_k of A1…A8 \[rad\], from +x toward +y.
+    pub pole_angles: [f64; POLES],
+    /// Coil loss densities W_k of A1…A8 \[W/m³\].
+    pub coil_loss_density: [f64; POLES],
+    /// Coil thermal conductivity \[W/(m·K)\] (Table 1: 400).
+    pub coil_conductivity: f64,
+    /// Stator thermal conductivity \[W/(m·K)\] (Table 1: 35).
+    pub stator_conductivity: f64,
+    /// Air conductivity in the gap \[W/(m·K)\] (default 0.03).
+    pub air_conductivity: f64,
+    /// Coil heat-transfer coefficient \[W/(m²·K)\] (Table 1: 13.3).
+    pub coil_convection: f64,
+    /// Stator heat-transfer coefficient \[W/(m²·K)\] (Table 1: 16.7).
+    pub stator_convection: f64,
+    /// Air convection coefficient across the gap \[W/(m²·K)\] (Table 1: 15).
+    pub gap_convection: f64,
+    /// Ambient temperature of the stator \[°C\].
+    pub ambient: f64,
+}
+
+/// Table 1's loss densities of A1…A8 \[W/m³\].
+pub const PAPER_COIL_LOSSES: [f64; POLES] =
+    [4.1e6, 4.1e6, 1.65e5, 1.65e5, 1.65e5, 1.65e5, 1.65e5, 1.65e5];
+
+impl AmbStator {
+    /// The paper's AMB (Table 1 data, our dimensions, see the type's documentation) at
+    /// ambient temperature `ambient` \[°C\].
+    pub fn paper(ambient: f64) -> Self {
+        let deg = PI / 180.0;
+        Self {
+            pole_width: 0.010,
+            axial_length: 0.026,
+            journal_radius: 0.0175,
+            air_gap: 3e-4,
+            leg_length: 0.020,
+            yoke_thickness: 0.010,
+            coil_build: 0.005,
+            coil_height: 0.016,
+            pole_angles: std::array::from_fn(|k| (67.5 + 45.0 * k as f64) * deg),
+            coil_loss_density: PAPER_COIL_LOSSES,
+            coil_conductivity: 400.0,
+            stator_conductivity: 35.0,
+            air_conductivity: 0.03,
+            coil_convection: 13.3,
+            stator_convection: 16.7,
+            gap_convection: 15.0,
+            ambient,
+        }
+    }
+
+    /// Pole face area A_p = w l \[m²\].
+    pub fn pole_area(&self) -> f64 {
+        self.pole_width * self.axial_length
+    }
+
+    /// Coil volume V_c = (2(w + l) + 4 t_c) t_c h_c \[m³\].
+    pub fn coil_volume(&self) -> f64 {
+        let turn = 2.0 * (self.pole_width + self.axial_length) + 4.0 * self.coil_build;
+        turn * self.coil_build * self.coil_height
+    }
+
+    /// Coil losses W_k V_c of A1…A8 \[W\].
+    pub fn coil_losses(&self) -> [f64; POLES] {
+        let v = self.coil_volume();
+        self.coil_loss_density.map(|w| w * v)
+    }
+
+    fn validate(&self) -> Result<()> {
+        let f = |name: &str| format!("AMB stator: {name}");
+        for (name, v) in [
+            ("pole_width", self.pole_width),
+            ("axial_length", self.axial_length),
+            ("journal_radius", self.journal_radius),
+            ("air_gap", self.air_gap),
+            ("leg_length", self.leg_length),
+            ("yoke_thickness", self.yoke_thickness),
+            ("coil_build", self.coil_build),
+            ("coil_height", self.coil_height),
+            ("coil_conductivity", self.coil_conductivity),
+            ("stator_conductivity", self.stator_conductivity),
+            ("air_conductivity", self.air_conductivity),
+        ] {
+            positive(f(name), v)?;
+        }
+        for (name, v) in [
+            ("coil_convection", self.coil_convection),
+            ("stator_convection", self.stator_convection),
+            ("gap_convection", self.gap_convection),
+        ] {
+            non_negative(f(name), v)?;
+        }
+        finite(f("ambient"), self.ambient)?;
+        for k in 0..POLES {
+            finite(f(&format!("pole_angles[{k}]")), self.pole_angles[k])?;
+            finite(
+                f(&format!("coil_loss_density[{k}]")),
+                self.coil_loss_density[k],
+            )?;
+        }
+        Ok(())
+    }
+
+    /// The stator's thermal network with its poles in contact with the rotor over
+    /// `z_centre ± l/2` \[m\] (node numbering and conductances in the type's documentation).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a non-positive dimension or conductivity, a negative
+    /// heat-transfer coefficient, or a non-finite angle, loss or temperature.
+    pub fn network(&self, z_centre: f64) -> Result<ThermalNetwork> {
+        self.validate()?;
+        finite("AMB stator: z_centre", z_centre)?;
+        let (w, l, ks) = (self.pole_width, self.axial_length, self.stator_conductivity);
+        let ap = self.pole_area();
+        let turn = 2.0 * (w + l) + 4.0 * self.coil_build;
+        let half_leg = 0.5 * self.leg_length / (ks * ap);
+        let g_cp =
+            self.coil_conductivity * 2.0 * (w + l) * self.coil_height / (0.5 * self.coil_build);
+        let a_coil =
+            (2.0 * (w + l) + 8.0 * self.coil_build) * self.coil_height + turn * self.coil_build;
+        let g_py = 1.0 / (half_leg + 0.5 * self.yoke_thickness / (ks * ap));
+        let g_pr = 1.0
+            / (half_leg
+                + 1.0 / (ap * (self.air_conductivity / self.air_gap + self.gap_convection)));
+        let r_in = self.journal_radius + self.air_gap + self.leg_length;
+        let r_out = r_in + self.yoke_thickness;
+        let pitch = 2.0 * PI * 0.5 * (r_in + r_out) / POLES as f64;
+        let g_yy = ks * self.yoke_thickness * l / pitch;
+        let a_yoke =
+            (2.0 * PI * r_out * l + 2.0 * PI * (r_out * r_out - r_in * r_in)) / POLES as f64;
+        let losses = self.coil_losses();
+        let mut net = ThermalNetwork::new();
+        for (k, q) in losses.iter().enumerate() {
+            net.add_node(format!("coil A{}", k + 1), *q);
+        }
+        for k in 0..POLES {
+            net.add_node(format!("pole A{}", k + 1), 0.0);
+        }
+        for k in 0..POLES {
+            net.add_node(format!("yoke A{}", k + 1), 0.0);
+        }
+        let (z0, z1) = (z_centre - 0.5 * l, z_centre + 0.5 * l);
+        for k in 0..POLES {
+            let (coil, pole, yoke) = (k, POLES + k, 2 * POLES + k);
+            net.link(coil, pole, g_cp);
+            net.to_ambient(coil, self.coil_convection * a_coil, self.ambient);
+            net.link(pole, yoke, g_py);
+            net.link(yoke, 2 * POLES + (k + 1) % POLES, g_yy);
+            net.to_ambient(yoke, self.stator_convection * a_yoke, self.ambient);
+            net.contact(pole, self.pole_angles[k], g_pr, z0, z1);
+        }
+        Ok(net)
+    }
+}
