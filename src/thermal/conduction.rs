@@ -289,7 +289,8 @@ impl ThermalMaterial {
 pub enum Frame {
     /// Loads fixed in space, the rotor spinning through them at `speed` Ω \[rad/s\] (about +z):
     /// the energy balance gains ρ c Ω ∂T/∂θ, for n = 1 the term `i ρ c Ω T1`, which smears a
-    /// stator-fixed hot spot and turns it by up to 45° in the direction of rotation; the n = 1
+    /// stator-fixed hot spot and turns it in the direction of rotation (by 45° once the skin
+    /// depth is small against the radius, slightly more at intermediate speeds); the n = 1
     /// field decays inward within the thermal skin depth `δ = √(2a/Ω)`, a = k/(ρc).
     /// `speed = 0` is a rotor at standstill.
     Stator {
@@ -1152,7 +1153,8 @@ pub struct EnergyBalance {
     pub generated: f64,
     /// Heat entering through prescribed surface fluxes \[W\].
     pub surface_flux: f64,
-    /// Heat leaving by convection, rotor and networks \[W\].
+    /// Heat leaving by convection, rotor and networks, including the share of prescribed
+    /// fluxes on convecting faces that goes straight to the ambient \[W\].
     pub convected: f64,
     /// Heat leaving through faces of prescribed temperature \[W\].
     pub to_prescribed: f64,
