@@ -18,5 +18,6 @@ mod post;
 mod properties;
 mod statics;
 mod thermal_moments;
+mod thermal_solver;
 mod transient;
 mod trapezoidal;
