@@ -9,6 +9,8 @@
 //! `z` along the axis from the rotor's left end \[m\], θ \[rad\] from +x toward +y (stator
 //! frame unless said otherwise). Temperatures in °C.
 
+pub mod amb_network;
+pub mod conduction;
 pub mod field;
 #[cfg(feature = "csv")]
 pub mod import;
@@ -30,9 +32,6 @@ impl<F: Fn(f64, f64, f64) -> f64 + Send + Sync> TemperatureField for F {
         self(r, theta, z)
     }
 }
-
-pub mod amb_network;
-pub mod conduction;
 
 pub use amb_network::{AmbStator, AmbientLink, Link, RotorContact, ThermalNetwork};
 pub use conduction::{
