@@ -22,9 +22,10 @@
 use crate::element::Disk;
 use crate::error::Result;
 use crate::load::{Unbalance, UnbalanceLoad};
-use crate::material::Material;
+use crate::material::{Material, TemperatureTable};
 use crate::model::{Rotor, RotorBuilder, ShaftSegment};
 use crate::support::MagneticBearing;
+use crate::thermal::{AmbStator, Frame, RotorGeometry, SteadyConduction, Surface, ThermalMaterial};
 
 /// Segments L1–L6: (length \[m\], outer diameter \[m\], elements).
 pub const SEGMENTS: [(f64, f64, usize); 6] = [
@@ -48,9 +49,32 @@ pub const AMB_NODES: [usize; 2] = [4, 9];
 /// Gravitational acceleration of the paper \[m/s²\].
 pub const GRAVITY: f64 = 10.0;
 
-/// The shaft, disk and gravity, without supports: add your own.
+/// Temperatures \[°C\] of the assumed steel tables of [`thermal_steel`].
+const TABLE_TEMPERATURES: [f64; 8] = [20.0, 100.0, 200.0, 300.0, 400.0, 500.0, 600.0, 700.0];
+
+/// The shaft steel of Table 1 (ρ = 7850 kg/m³, E = 200 GPa, ν = 0.3 at 20 °C) with
+/// temperature tables the paper does not give, **assumed** here as representative of a
+/// low-alloy steel: E(T) = 200, 197, 191, 184, 176, 167, 157, 146 GPa and the instantaneous
+/// expansion coefficient α(T) = 11.7, 12.2, 12.8, 13.4, 13.9, 14.3, 14.7, 15.0 ·10⁻⁶ 1/K at
+/// 20, 100, …, 700 °C (held beyond). The element matrices use E at 20 °C unless built with
+/// [`Rotor::at_element_temperatures`].
+pub fn thermal_steel() -> Material {
+    let table =
+        |values: [f64; 8]| TemperatureTable::new(TABLE_TEMPERATURES.to_vec(), values.to_vec());
+    let e = [200.0, 197.0, 191.0, 184.0, 176.0, 167.0, 157.0, 146.0].map(|v| v * 1e9);
+    let alpha = [11.7, 12.2, 12.8, 13.4, 13.9, 14.3, 14.7, 15.0].map(|v| v * 1e-6);
+    let mut steel = Material::paper_steel();
+    // The tables are constant, valid data: construction cannot fail.
+    steel.youngs_modulus_table = table(e).ok();
+    steel.thermal_expansion_table = table(alpha).ok();
+    steel.thermal_expansion = Some(alpha[0]);
+    steel
+}
+
+/// The shaft, disk and gravity, without supports: add your own. The shaft is
+/// [`thermal_steel`].
 pub fn shaft_and_disk() -> RotorBuilder {
-    let steel = Material::paper_steel();
+    let steel = thermal_steel();
     SEGMENTS
         .iter()
         .fold(RotorBuilder::new(), |b, &(l, d, n)| {
@@ -80,4 +104,43 @@ pub fn rotor(bias_current: f64) -> Result<Rotor> {
 pub fn unbalance(rotor: &Rotor) -> Result<UnbalanceLoad> {
     let disk = Unbalance::disk(DISK_NODE, Disk::paper().mass, DISK_ECCENTRICITY, 0.0);
     UnbalanceLoad::new(rotor, vec![disk])
+}
+
+/// Stress-free reference temperature of the thermal moments \[°C\] (Table 1 gives E at 20 °C).
+pub const REFERENCE_TEMPERATURE: f64 = 20.0;
+
+/// Overall heat-transfer coefficient of the rotor surfaces, Table 1 \[W/(m²·K)\].
+pub const ROTOR_CONVECTION: f64 = 14.0;
+
+/// The steady thermal problem of the paper's AMB–rotor (a reading of Section 2.5, which used a
+/// commercial 3-D FE model): the shaft of `rotor` ([`RotorGeometry::from_rotor`], Table 1's
+/// k = 35 W/(m·K), ρ, c), every rotor surface convecting to `ambient` \[°C\] with
+/// [`ROTOR_CONVECTION`], and one Table 1 stator ([`AmbStator::paper`], A1–A8 losses, our
+/// dimensions) around each AMB node, in the thermal `frame` (stator frame with the spin, or
+/// rotor frame).
+///
+/// # Errors
+/// Those of the geometry and the networks.
+pub fn thermal_problem(rotor: &Rotor, ambient: f64, frame: Frame) -> Result<SteadyConduction> {
+    let stator = AmbStator::paper(ambient);
+    let mut problem = SteadyConduction::new(
+        RotorGeometry::from_rotor(rotor)?,
+        ThermalMaterial::paper_rotor(),
+    )
+    .frame(frame)
+    .convection(Surface::All, ROTOR_CONVECTION, ambient)
+    .cell_size(7e-4, 2e-3);
+    for node in AMB_NODES {
+        let z = rotor
+            .node_positions()
+            .get(node)
+            .copied()
+            .ok_or(crate::Error::NodeOutOfRange {
+                what: "paper thermal problem: AMB".into(),
+                node,
+                n_nodes: rotor.n_nodes(),
+            })?;
+        problem = problem.network(stator.network(z)?);
+    }
+    Ok(problem)
 }

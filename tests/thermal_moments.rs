@@ -289,3 +289,31 @@ fn csv_files_are_read_with_located_errors() {
     ));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_paper_amb_field_bows_the_rotor_toward_the_hot_coils_at_standstill_only() {
+    use rotordyn::thermal::Frame;
+    let steel = paper::thermal_steel();
+    assert_eq!(steel.youngs_modulus_at(20.0), 200e9);
+    assert!(
+        (steel.thermal_strain(100.0, 20.0).unwrap() - 0.5 * (11.7 + 12.2) * 80e-6).abs() < 1e-15
+    );
+    let rotor = paper::rotor(3.0).unwrap();
+    let sections = ThermalSections::new(paper::REFERENCE_TEMPERATURE);
+    let at = |frame| {
+        let field = paper::thermal_problem(&rotor, 100.0, frame)
+            .unwrap()
+            .solve()
+            .unwrap();
+        sections.thermal_load(&rotor, &field).unwrap()
+    };
+    let standstill = at(Frame::Rotor);
+    let spinning = at(Frame::Stator { speed: 838.0 });
+    for node in paper::AMB_NODES {
+        let (a, b) = (standstill.moments()[node], spinning.moments()[node]);
+        // A1, A2 sit at the top (+y): m_x > 0, no m_y by symmetry.
+        assert!(a.m_x > 1.0 && a.m_y.abs() < 1e-9 * a.m_x, "{a:?}");
+        // The spin smears the stator-fixed hot spot (skin depth ≈ 0.16 mm).
+        assert!(b.m_x.hypot(b.m_y) < 1e-2 * a.m_x, "{b:?} vs {a:?}");
+    }
+}
