@@ -91,8 +91,8 @@ pub struct Rotor {
 }
 
 impl Rotor {
-    /// The rotor with each shaft element's Young's modulus (and shear modulus, at constant
-    /// Poisson's ratio) taken from its material's table E(T) at the element's temperature
+    /// The rotor with each shaft element's Young's modulus (and its shear modulus at constant
+    /// Poisson's ratio, or unchanged if the material gives G) taken from its material's table E(T) at the element's temperature
     /// `temperatures[e]` \[°C\] (e.g. from
     /// [`ThermalSections::element_temperatures`](crate::thermal::ThermalSections::element_temperatures)).
     /// Materials without a table keep their modulus. Disks, supports and everything else are
