@@ -14,6 +14,7 @@ mod modal;
 #[cfg(feature = "serde")]
 mod model_file;
 mod newmark;
+mod paper_study;
 mod post;
 mod properties;
 mod statics;

@@ -170,12 +170,13 @@ impl TimeHistory {
         Orbit::from_samples(&self.x[k], &self.y[k])
     }
 
-    /// The amplitude spectrum of `dof` (x or y) at `node`.
+    /// The amplitude spectrum of `dof` (x or y) at `node` about its mean
+    /// ([`Spectrum::of_zero_mean`]: the static offset does not leak into the low bins).
     ///
     /// # Errors
-    /// As [`TimeHistory::samples`] and [`Spectrum::of`].
+    /// As [`TimeHistory::samples`] and [`Spectrum::of_zero_mean`].
     pub fn spectrum(&self, node: usize, dof: Dof, window: Window) -> Result<Spectrum> {
-        Spectrum::of(self.samples(node, dof)?, self.sample_interval, window)
+        Spectrum::of_zero_mean(self.samples(node, dof)?, self.sample_interval, window)
     }
 }
 

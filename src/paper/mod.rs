@@ -19,6 +19,8 @@
 //! defaults b = T_s = 1e-4 s, a = 0.25) at node indices 4 and 9 (z = 53 and 125 mm); steel with
 //! E = 200 GPa, ρ = 7850 kg/m³, ν = 0.3; gravity g = 10 m/s² along −y.
 
+pub mod study;
+
 use crate::element::Disk;
 use crate::error::Result;
 use crate::load::{Unbalance, UnbalanceLoad};

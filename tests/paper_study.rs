@@ -1,0 +1,90 @@
+//! A reduced paper study (Section 4): the trends the paper reports, as assertions, in both
+//! variants, and the time-integrated steady state against the exact harmonic one.
+
+use rotordyn::paper::study::{Case, CaseSummary, StudySettings, Variant, run_case};
+
+fn reduced() -> StudySettings {
+    StudySettings {
+        revolutions: 30.0,
+        discard: 20.0,
+        ..StudySettings::default()
+    }
+}
+
+fn run(variant: Variant, bias_current: f64, speed: f64, ambient: f64) -> CaseSummary {
+    let case = Case {
+        variant,
+        bias_current,
+        speed,
+        ambient,
+    };
+    run_case(&case, &reduced()).unwrap().summary
+}
+
+fn check_case(s: &CaseSummary) {
+    for k in 0..2 {
+        // Dominated by 1X, and the integrated steady state is the harmonic one within 1 %.
+        assert!(s.ratio_1x[k] >= 0.95, "{s:?}");
+        let rel = (s.amplitude_1x[k] - s.harmonic_amplitude[k]).abs() / s.harmonic_amplitude[k];
+        assert!(
+            rel < 0.01,
+            "1X {} vs harmonic {}",
+            s.amplitude_1x[k],
+            s.harmonic_amplitude[k]
+        );
+        assert!((s.dominant_frequency[k] - s.case.speed).abs() < 0.06 * s.case.speed);
+    }
+    // With the errata's delays the exact closed loop is unstable (E14).
+    assert!(s.exact_max_real_part > 0.0);
+}
+
+#[test]
+fn amplitude_falls_with_bias_current_and_grows_with_speed() {
+    for variant in [Variant::Paper, Variant::Consistent] {
+        let bias: Vec<_> = [2.0, 3.5].map(|ib| run(variant, ib, 838.0, 100.0)).to_vec();
+        let speed: Vec<_> = [628.0, 1257.0]
+            .map(|w| run(variant, 3.0, w, 100.0))
+            .to_vec();
+        for s in bias.iter().chain(&speed) {
+            check_case(s);
+        }
+        assert!(
+            bias[1].peak_to_peak[0] < bias[0].peak_to_peak[0],
+            "{variant:?}"
+        );
+        assert!(
+            bias[1].peak_to_peak[1] < bias[0].peak_to_peak[1],
+            "{variant:?}"
+        );
+        assert!(
+            speed[1].peak_to_peak[0] > speed[0].peak_to_peak[0],
+            "{variant:?}"
+        );
+        assert!(
+            speed[1].peak_to_peak[1] > speed[0].peak_to_peak[1],
+            "{variant:?}"
+        );
+    }
+}
+
+#[test]
+fn the_orbit_centre_moves_monotonically_with_the_ambient_temperature() {
+    for variant in [Variant::Paper, Variant::Consistent] {
+        let cases: Vec<_> = [100.0, 400.0, 700.0]
+            .map(|t| run(variant, 3.0, 838.0, t))
+            .to_vec();
+        for s in &cases {
+            check_case(s);
+        }
+        let y: Vec<f64> = cases.iter().map(|s| s.orbit_centre[1]).collect();
+        let up = y.windows(2).all(|w| w[1] > w[0]);
+        let down = y.windows(2).all(|w| w[1] < w[0]);
+        assert!(up || down, "{variant:?}: {y:?}");
+        // The paper's standstill field bows toward the hot coils (+y); the spinning rotor's
+        // smeared field has almost no bending moment, so its centre moves only with E(T).
+        match variant {
+            Variant::Paper => assert!(up && cases[0].disk_thermal_moment > 1.0),
+            Variant::Consistent => assert!(cases[0].disk_thermal_moment.abs() < 1e-2),
+        }
+    }
+}
