@@ -50,3 +50,12 @@ pub fn rigid_rotor<S: rotordyn::Support + 'static>(
         .build()
         .unwrap()
 }
+
+/// A square sparse matrix of order `n` from `(row, column, value)` entries.
+pub fn sparse(n: usize, entries: &[(usize, usize, f64)]) -> rotordyn::GlobalMatrix {
+    let t: Vec<_> = entries
+        .iter()
+        .map(|&(i, j, v)| faer::sparse::Triplet::new(i, j, v))
+        .collect();
+    faer::sparse::SparseColMat::try_new_from_triplets(n, n, &t).unwrap()
+}

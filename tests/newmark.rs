@@ -15,18 +15,10 @@
 
 #![allow(clippy::needless_range_loop)] // index loops over DOFs read as the formulas
 
-use faer::sparse::{SparseColMat, Triplet};
+use crate::common::sparse;
 use num_complex::Complex64 as C64;
 use rotordyn::{Error, GlobalMatrix, HarmonicLoad, Newmark};
 use std::f64::consts::PI;
-
-fn sparse(n: usize, entries: &[(usize, usize, f64)]) -> GlobalMatrix {
-    let t: Vec<_> = entries
-        .iter()
-        .map(|&(i, j, v)| Triplet::new(i, j, v))
-        .collect();
-    SparseColMat::try_new_from_triplets(n, n, &t).unwrap()
-}
 
 fn scalar(v: f64) -> GlobalMatrix {
     sparse(1, &[(0, 0, v)])

@@ -56,6 +56,36 @@ fn orders(errors: &[f64]) -> Vec<f64> {
     errors.windows(2).map(|w| (w[0] / w[1]).log2()).collect()
 }
 
+/// The deviations from the harmonic solution `q` at `node` in the last of `revolutions` at
+/// `speed` for each number of steps per revolution, asserting the convergence order 2 ± 0.2.
+fn assert_second_order(
+    response: TimeResponse<'_>,
+    q: &[Complex64],
+    node: usize,
+    revolutions: f64,
+    steps: [usize; 3],
+) -> Vec<f64> {
+    let errors: Vec<f64> = steps
+        .iter()
+        .map(|&n| {
+            let h = response
+                .clone()
+                .gravity(false)
+                .steps_per_revolution(n)
+                .revolutions(revolutions)
+                .discard_revolutions(revolutions - 1.0)
+                .output_nodes(vec![node])
+                .run()
+                .unwrap();
+            deviation(&h, q, node)
+        })
+        .collect();
+    for p in orders(&errors) {
+        assert!((p - 2.0).abs() < 0.2, "order {p} from errors {errors:?}");
+    }
+    errors
+}
+
 #[test]
 fn frozen_response_converges_to_the_harmonic_solution_at_second_order() {
     let (rotor, c) = flexible_rotor();
@@ -67,26 +97,11 @@ fn frozen_response_converges_to_the_harmonic_solution_at_second_order() {
         .unwrap()
         .unbalance(&unbalance, speed)
         .unwrap();
-    let errors: Vec<f64> = [16, 32, 64]
-        .iter()
-        .map(|&n| {
-            let h = TimeResponse::new(&rotor, speed)
-                .support_dynamics(SupportDynamics::Frozen)
-                .gravity(false)
-                .damping(c.clone())
-                .unbalance(unbalance.clone())
-                .steps_per_revolution(n)
-                .revolutions(60.0)
-                .discard_revolutions(59.0)
-                .output_nodes(vec![3])
-                .run()
-                .unwrap();
-            deviation(&h, &q, 3)
-        })
-        .collect();
-    for p in orders(&errors) {
-        assert!((p - 2.0).abs() < 0.2, "order {p} from errors {errors:?}");
-    }
+    let response = TimeResponse::new(&rotor, speed)
+        .support_dynamics(SupportDynamics::Frozen)
+        .damping(c)
+        .unbalance(unbalance);
+    let errors = assert_second_order(response, &q, 3, 60.0, [16, 32, 64]);
     assert!(errors[2] < 2e-3, "{errors:?}");
 }
 
@@ -111,25 +126,10 @@ fn exact_closed_loop_response_converges_to_the_harmonic_solution_at_second_order
         .unwrap()
         .unbalance(&unbalance, speed)
         .unwrap();
-    let errors: Vec<f64> = [64, 128, 256]
-        .iter()
-        .map(|&n| {
-            let h = TimeResponse::new(&rotor, speed)
-                .gravity(false)
-                .damping(c.clone())
-                .unbalance(unbalance.clone())
-                .steps_per_revolution(n)
-                .revolutions(40.0)
-                .discard_revolutions(39.0)
-                .output_nodes(vec![2])
-                .run()
-                .unwrap();
-            deviation(&h, &q, 2)
-        })
-        .collect();
-    for p in orders(&errors) {
-        assert!((p - 2.0).abs() < 0.2, "order {p} from errors {errors:?}");
-    }
+    let response = TimeResponse::new(&rotor, speed)
+        .damping(c)
+        .unbalance(unbalance);
+    assert_second_order(response, &q, 2, 40.0, [64, 128, 256]);
 }
 
 #[test]

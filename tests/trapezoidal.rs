@@ -1,16 +1,8 @@
 //! The trapezoidal rule for `E ẏ = A y + f(t)` against its closed forms and against Newmark.
 
-use faer::sparse::{SparseColMat, Triplet};
+use crate::common::sparse;
 use rotordyn::integrate::Trapezoidal;
-use rotordyn::{Error, GlobalMatrix, HarmonicLoad, Newmark};
-
-fn sparse(n: usize, entries: &[(usize, usize, f64)]) -> GlobalMatrix {
-    let t: Vec<_> = entries
-        .iter()
-        .map(|&(i, j, v)| Triplet::new(i, j, v))
-        .collect();
-    SparseColMat::try_new_from_triplets(n, n, &t).unwrap()
-}
+use rotordyn::{Error, HarmonicLoad, Newmark};
 
 #[test]
 fn decay_follows_the_trapezoidal_amplification_factor_exactly() {
