@@ -3,15 +3,16 @@
 
 use crate::common::rel;
 use num_complex::Complex64;
-use rotordyn::post::Ellipse;
+use rotordyn::post::{Ellipse, Orbit, Spectrum, Window};
 use rotordyn::{
-    Dof, HarmonicResponse, ModelFile, RayleighBasis, RayleighDamping, Unbalance, UnbalanceLoad,
-    paper,
+    Dof, HarmonicResponse, ModelFile, RayleighBasis, RayleighDamping, StaticSupportModel,
+    SupportDynamics, TimeHistory, TimeResponse, TransientStart, Unbalance, UnbalanceLoad, paper,
 };
 use serde_json::Value;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::process::{Command, Output};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 fn model_path(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -80,8 +81,13 @@ struct TempModel(PathBuf);
 
 impl TempModel {
     fn new(name: &str, text: &str) -> Self {
-        let path =
-            std::env::temp_dir().join(format!("rotordyn-cli-{}-{name}.toml", std::process::id()));
+        // Unique per call: tests run in parallel, and several write the same model.
+        static COUNT: AtomicUsize = AtomicUsize::new(0);
+        let path = std::env::temp_dir().join(format!(
+            "rotordyn-cli-{}-{}-{name}.toml",
+            std::process::id(),
+            COUNT.fetch_add(1, Ordering::Relaxed)
+        ));
         std::fs::write(&path, text).unwrap();
         Self(path)
     }
@@ -717,4 +723,404 @@ fn unbalance_errors_have_their_exit_codes() {
         2,
         "--node",
     );
+}
+
+// ---------------------------------------------------------------------------------------------
+// rotordyn transient
+
+/// The library's time response of the model file at `path` with its loads and damping, as
+/// `rotordyn transient` sets them up, configured further by `settings`.
+fn library_transient(
+    path: &str,
+    speed: f64,
+    settings: impl FnOnce(TimeResponse<'_>) -> TimeResponse<'_>,
+) -> (f64, TimeHistory) {
+    let file = ModelFile::from_path(path).unwrap();
+    let rotor = file.build().unwrap();
+    let mut response = TimeResponse::new(&rotor, speed);
+    if let Some(u) = file.unbalance_load(&rotor).unwrap() {
+        response = response.unbalance(u);
+    }
+    if let Some(t) = file.thermal_load(&rotor).unwrap() {
+        response = response.thermal(t);
+    }
+    if let Some(c) = file.damping_matrix(&rotor).unwrap() {
+        response = response.damping(c);
+    }
+    let response = settings(response);
+    let dt = response.step_size().unwrap();
+    (dt, response.run().unwrap())
+}
+
+/// Asserts that the JSON of `rotordyn transient` is the summary (and, if `samples`, the
+/// histories) of the library's `history` with time step `dt`, to 1e-12.
+#[track_caller]
+fn assert_transient(json: &Value, dt: f64, history: &TimeHistory, samples: bool) {
+    assert_keys(
+        json,
+        &[
+            "model",
+            "speed",
+            "time_step",
+            "sample_interval",
+            "revolutions",
+            "discarded_revolutions",
+            "steps_per_revolution",
+            "decimation",
+            "dynamics",
+            "static",
+            "start",
+            "sample_count",
+            "frequency_resolution",
+            "times",
+            "nodes",
+        ],
+    );
+    let close = |json: &Value, want: f64, what: &str| {
+        let got = number(json);
+        assert!(rel(got, want, 1e-300) < 1e-12, "{what}: {got} vs {want}");
+    };
+    close(&json["speed"], history.speed, "speed");
+    close(&json["time_step"], dt, "time step");
+    close(
+        &json["sample_interval"],
+        history.sample_interval,
+        "interval",
+    );
+    let n = history.times.len();
+    assert_eq!(json["sample_count"], n);
+    close(
+        &json["frequency_resolution"],
+        2.0 * PI / (n as f64 * history.sample_interval),
+        "resolution",
+    );
+    if samples {
+        let times = numbers(&json["times"]);
+        assert_eq!(times.len(), n);
+        for (t, &want) in times.iter().zip(&history.times) {
+            assert!((t - want).abs() <= 1e-12 * want.abs(), "{t} vs {want}");
+        }
+    } else {
+        assert!(json["times"].is_null());
+    }
+    let nodes = json["nodes"].as_array().unwrap();
+    assert_eq!(nodes.len(), history.nodes.len());
+    for (k, (node, &id)) in nodes.iter().zip(&history.nodes).enumerate() {
+        assert_keys(
+            node,
+            &[
+                "node",
+                "z",
+                "static_displacement",
+                "orbit",
+                "x",
+                "y",
+                "samples",
+            ],
+        );
+        assert_eq!(node["node"], id);
+        for (j, &s) in history.static_displacement[k].iter().enumerate() {
+            close(&node["static_displacement"][j], s, "static displacement");
+        }
+        let orbit = Orbit::from_samples(&history.x[k], &history.y[k]).unwrap();
+        assert_keys(&node["orbit"], &["centre", "peak_to_peak", "max_radius"]);
+        for j in 0..2 {
+            close(&node["orbit"]["centre"][j], orbit.centre[j], "centre");
+            close(
+                &node["orbit"]["peak_to_peak"][j],
+                orbit.peak_to_peak[j],
+                "p2p",
+            );
+        }
+        close(&node["orbit"]["max_radius"], orbit.max_radius, "max radius");
+        for (key, v) in [("x", &history.x[k]), ("y", &history.y[k])] {
+            let spectrum =
+                Spectrum::of_zero_mean(v, history.sample_interval, Window::Hann).unwrap();
+            let w = history.speed.abs();
+            let json = &node[key];
+            assert_keys(json, &["dominant", "amplitude_1x", "ratio_1x"]);
+            close(
+                &json["amplitude_1x"],
+                spectrum.amplitude_at(w).unwrap(),
+                "1X",
+            );
+            close(&json["ratio_1x"], spectrum.ratio(w).unwrap(), "ratio");
+            let peak = spectrum.dominant().unwrap();
+            let dominant = &json["dominant"];
+            assert_keys(
+                dominant,
+                &["frequency", "interpolated_frequency", "amplitude"],
+            );
+            close(&dominant["frequency"], peak.frequency, "dominant");
+            close(
+                &dominant["interpolated_frequency"],
+                peak.interpolated_frequency,
+                "interpolated",
+            );
+            close(&dominant["amplitude"], peak.amplitude, "dominant amplitude");
+            if samples {
+                let got = numbers(&node["samples"][key]);
+                assert_eq!(got.len(), n);
+                for (a, &b) in got.iter().zip(v) {
+                    assert!(rel(*a, b, 1e-300) < 1e-12, "{key}: {a} vs {b}");
+                }
+            }
+        }
+        if samples {
+            assert_keys(&node["samples"], &["x", "y"]);
+        } else {
+            assert!(node["samples"].is_null());
+        }
+    }
+}
+
+#[test]
+fn transient_of_the_overhung_rotor_is_the_library_response() {
+    // Every load of the file (two unbalances, stator-fixed thermal moments, Rayleigh damping),
+    // the paper's frozen treatment, every option set.
+    let path = model_path("overhung_rotor.toml");
+    let path = path.to_str().unwrap();
+    let json = run_json(
+        "transient",
+        "overhung_rotor.toml",
+        &[
+            "--speed",
+            "-800",
+            "--revolutions",
+            "3",
+            "--steps-per-rev",
+            "256",
+            "--discard",
+            "1",
+            "--dynamics",
+            "frozen",
+            "--static",
+            "frozen",
+            "--start",
+            "steady-state",
+            "--decimation",
+            "3",
+            "--node",
+            "11",
+            "--node",
+            "5",
+            "--samples",
+        ],
+    );
+    let (dt, history) = library_transient(path, -800.0, |r| {
+        r.support_dynamics(SupportDynamics::Frozen)
+            .static_support_model(StaticSupportModel::FrozenAt { frequency: 800.0 })
+            .start(TransientStart::SteadyState)
+            .steps_per_revolution(256)
+            .revolutions(3.0)
+            .discard_revolutions(1.0)
+            .decimation(3)
+            .output_nodes(vec![11, 5])
+    });
+    assert_transient(&json, dt, &history, true);
+    assert_eq!(json["model"].as_str().unwrap(), path);
+    assert_eq!(number(&json["revolutions"]), 3.0);
+    assert_eq!(number(&json["discarded_revolutions"]), 1.0);
+    assert_eq!(json["steps_per_revolution"], 256);
+    assert_eq!(json["decimation"], 3);
+    assert_eq!(json["dynamics"], "frozen");
+    assert_eq!(json["static"], "frozen");
+    assert_eq!(json["start"], "steady-state");
+    // 2 revolutions of 256 steps, every third step from step 256 (inclusive) on.
+    assert_eq!(history.times.len(), 171);
+    // From the steady state: no transient, the response is 1X alone.
+    for node in json["nodes"].as_array().unwrap() {
+        assert!(number(&node["x"]["ratio_1x"]) > 0.999, "{node}");
+        assert!(number(&node["y"]["ratio_1x"]) > 0.999, "{node}");
+    }
+}
+
+#[test]
+fn transient_exact_on_linear_bearings_is_the_library_response() {
+    // Defaults: exact dynamics, consistent statics, from rest, half the revolutions
+    // discarded, the disk's node.
+    let model = unbalanced_jeffcott();
+    let out = run(&[
+        "transient",
+        model.path(),
+        "--speed",
+        "400",
+        "--revolutions",
+        "3",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (dt, history) = library_transient(model.path(), 400.0, |r| {
+        r.revolutions(3.0)
+            .discard_revolutions(1.5)
+            .output_nodes(vec![5])
+    });
+    assert_transient(&json, dt, &history, false);
+    assert_eq!(number(&json["discarded_revolutions"]), 1.5);
+    assert_eq!(json["steps_per_revolution"], 1024);
+    assert_eq!(json["decimation"], 1);
+    assert_eq!(json["dynamics"], "exact");
+    assert_eq!(json["static"], "consistent");
+    assert_eq!(json["start"], "rest");
+    assert!(rel(dt, 2.0 * PI / (1024.0 * 400.0), 1.0) < 1e-15);
+    // Whole nodes of a model without disks: every node.
+    let json = run_json(
+        "transient",
+        "simply_supported_shaft.toml",
+        &[
+            "--speed",
+            "100",
+            "--revolutions",
+            "1",
+            "--steps-per-rev",
+            "16",
+        ],
+    );
+    let ids: Vec<u64> = json["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n["node"].as_u64().unwrap())
+        .collect();
+    let n_nodes = ModelFile::from_path(model_path("simply_supported_shaft.toml"))
+        .unwrap()
+        .build()
+        .unwrap()
+        .n_nodes();
+    assert_eq!(ids, (0..n_nodes as u64).collect::<Vec<_>>());
+}
+
+#[test]
+fn transient_of_the_paper_rotor_diverges_exact_and_settles_frozen() {
+    // Exact closed loop: unstable (errata E14), a located divergence and a hint.
+    let paper = model_path("paper_rotor.toml");
+    let paper = paper.to_str().unwrap();
+    let args = ["transient", paper, "--speed", "838", "--revolutions", "20"];
+    for needle in [
+        "rotordyn: transient response of",
+        "time integration diverged at t = ",
+        "(node ",
+        "try `--dynamics frozen`",
+    ] {
+        assert_fails(&args, 1, needle);
+    }
+    // Frozen K_amb(838), C_amb(838): after the transient the disk runs at the harmonic
+    // amplitude.
+    let json = run_json(
+        "transient",
+        "paper_rotor.toml",
+        &[
+            "--speed",
+            "838",
+            "--revolutions",
+            "30",
+            "--discard",
+            "20",
+            "--dynamics",
+            "frozen",
+        ],
+    );
+    let rotor = paper::rotor(3.0).unwrap();
+    let q = HarmonicResponse::new(&rotor)
+        .unwrap()
+        .unbalance(&paper::unbalance(&rotor).unwrap(), 838.0)
+        .unwrap();
+    let harmonic = q[Dof::X.global(paper::DISK_NODE)].norm();
+    assert!((harmonic - 3.241e-6).abs() < 1e-9, "{harmonic}");
+    let nodes = json["nodes"].as_array().unwrap();
+    assert_eq!(nodes.len(), 1);
+    let disk = &nodes[0];
+    assert_eq!(disk["node"], paper::DISK_NODE);
+    for key in ["x", "y"] {
+        let a = number(&disk[key]["amplitude_1x"]);
+        assert!(rel(a, harmonic, 1.0) < 0.01, "{key}: {a} vs {harmonic}");
+        assert!(number(&disk[key]["ratio_1x"]) > 0.99);
+        let f = number(&disk[key]["dominant"]["frequency"]);
+        assert!((f - 838.0).abs() <= number(&json["frequency_resolution"]));
+    }
+}
+
+#[test]
+fn transient_errors_have_their_exit_codes() {
+    let model = unbalanced_jeffcott();
+    let m = model.path();
+    let base = ["transient", m, "--speed", "300", "--revolutions", "2"];
+    let with =
+        |extra: [&'static str; 2]| -> Vec<&str> { base.iter().copied().chain(extra).collect() };
+    // Analysis and model errors: exit code 1.
+    assert_fails(
+        &with(["--node", "11"]),
+        1,
+        "rotordyn: --node: node 11 is out of range (the model has 11 nodes, 0..11)",
+    );
+    assert_fails(
+        &with(["--discard", "2"]),
+        1,
+        "discarded revolutions = 2: must be less than the revolutions run",
+    );
+    assert_fails(
+        &["transient", m, "--speed", "0", "--revolutions", "2"],
+        1,
+        "rotordyn: transient response of",
+    );
+    assert_fails(
+        &["transient", m, "--speed", "300", "--revolutions", "1e6"],
+        1,
+        "rotordyn: --revolutions 1000000: 1.024e9 time steps",
+    );
+    let missing = model_path("no_such_model.toml");
+    assert_fails(
+        &[
+            "transient",
+            missing.to_str().unwrap(),
+            "--speed",
+            "1",
+            "--revolutions",
+            "1",
+        ],
+        1,
+        "rotordyn: cannot read",
+    );
+    // Usage errors: exit code 2, the option named.
+    assert_fails(&["transient", m, "--speed", "300"], 2, "--revolutions");
+    assert_fails(&["transient", m, "--revolutions", "2"], 2, "--speed");
+    for (option, value, why) in [
+        ("--speed", "fast", "not a number"),
+        ("--speed", "inf", "not finite"),
+        ("--revolutions", "0", "`0` is not > 0"),
+        ("--revolutions", "-2", "`-2` is not > 0"),
+        ("--revolutions", "nan", "not finite"),
+        ("--discard", "-1", "`-1` is not >= 0"),
+        ("--steps-per-rev", "0", "--steps-per-rev"),
+        ("--decimation", "0", "--decimation"),
+        ("--dynamics", "paper", "--dynamics"),
+        ("--static", "sag", "--static"),
+        ("--start", "now", "--start"),
+        ("--node", "disk", "--node"),
+    ] {
+        // The option under test replaces its value in `base`, if there.
+        let mut all = strip_option(&base, option);
+        all.extend([option, value]);
+        assert_fails(&all, 2, why);
+    }
+}
+
+/// `args` without the option `name` and its value.
+fn strip_option<'a>(args: &[&'a str], name: &str) -> Vec<&'a str> {
+    let mut out = Vec::new();
+    let mut skip = false;
+    for &a in args {
+        if skip {
+            skip = false;
+        } else if a == name {
+            skip = true;
+        } else {
+            out.push(a);
+        }
+    }
+    out
 }

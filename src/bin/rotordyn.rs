@@ -5,6 +5,7 @@
 //! rotordyn modal    MODEL --speed W [--modes N] [--policy P]
 //! rotordyn campbell MODEL --speeds START:STOP:N [--order S]... [--modes N] [--policy P]
 //! rotordyn unbalance MODEL --speeds START:STOP:N [--node K]...
+//! rotordyn transient MODEL --speed W --revolutions N [--node K]... [--dynamics D] [--samples] …
 //! ```
 //!
 //! A thin layer over the library (feature `cli`): parse the arguments, read the model file
@@ -15,13 +16,13 @@
 //! stderr), 2 for a usage error (clap's message on stderr). Nothing is written to stdout unless
 //! the analysis succeeded.
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use num_complex::Complex64;
-use rotordyn::post::Ellipse;
+use rotordyn::post::{Ellipse, Orbit, Peak, Spectrum, Window};
 use rotordyn::{
     Campbell, CampbellDiagram, Dof, HarmonicResponse, Modal, ModalSolution, ModelFile,
     RayleighBasis, RayleighDamping, Rotor, StaticSolution, StaticSupportModel, Statics,
-    SupportPolicy, UnbalanceLoad,
+    SupportDynamics, SupportPolicy, TimeHistory, TimeResponse, TransientStart, UnbalanceLoad,
 };
 use serde::Serialize;
 use std::io::Write;
@@ -30,6 +31,11 @@ use std::process::ExitCode;
 
 /// The most speeds a `--speeds` range may ask for: a guard against a typo.
 const MAX_SPEEDS: usize = 100_000;
+
+/// The most time steps a `transient` may ask for (revolutions × steps per revolution), and the
+/// most numbers it may record (samples × 2 × nodes, 8 bytes each): guards against a typo.
+const MAX_STEPS: f64 = 1e8;
+const MAX_RECORDED: f64 = 1e8;
 
 /// Rotordynamic analyses of a rotor model file (TOML, see docs/model-files.md), printed as
 /// JSON to stdout. Units are SI: rad/s, m, N.
@@ -100,6 +106,48 @@ enum Command {
         #[arg(long = "node", value_name = "K")]
         nodes: Vec<usize>,
     },
+    /// Time response at constant speed under the model's gravity, [[unbalance]],
+    /// [[thermal_moment]] and [rayleigh_damping]: static part, orbits and spectra per node.
+    Transient(TransientArgs),
+}
+
+/// The options of `rotordyn transient`.
+#[derive(Debug, Args)]
+struct TransientArgs {
+    /// The model file (TOML).
+    model: PathBuf,
+    /// Spin speed [rad/s] (negative: about -z), not 0.
+    #[arg(long, value_name = "W", value_parser = finite_number, allow_hyphen_values = true)]
+    speed: f64,
+    /// Duration in revolutions of the spin (> 0).
+    #[arg(long, value_name = "N", value_parser = positive_number, allow_hyphen_values = true)]
+    revolutions: f64,
+    /// Time steps per revolution: Δt = 2π / (N |W|).
+    #[arg(long, value_name = "N", default_value_t = 1024, value_parser = at_least_one)]
+    steps_per_rev: usize,
+    /// Revolutions of transient not reported (>= 0, less than --revolutions); default: half
+    /// of --revolutions.
+    #[arg(long, value_name = "R", value_parser = non_negative_number, allow_hyphen_values = true)]
+    discard: Option<f64>,
+    /// A node to report (repeat for several); default: the disks' nodes, or every node if the
+    /// model has no disk.
+    #[arg(long = "node", value_name = "K")]
+    nodes: Vec<usize>,
+    /// How supports enter the integration.
+    #[arg(long, value_enum, default_value_t = Dynamics::Exact)]
+    dynamics: Dynamics,
+    /// How supports carry the static loads (gravity, stator-fixed thermal moments).
+    #[arg(long = "static", value_name = "STATIC", value_enum, default_value_t = StaticModel::Consistent)]
+    static_model: StaticModel,
+    /// The initial state of the dynamic part.
+    #[arg(long, value_enum, default_value_t = Start::Rest)]
+    start: Start,
+    /// Record every N-th step.
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = at_least_one)]
+    decimation: usize,
+    /// Include the recorded histories (times, x and y per node) in the output.
+    #[arg(long)]
+    samples: bool,
 }
 
 /// [`SupportPolicy`] on the command line.
@@ -132,6 +180,41 @@ impl Policy {
     }
 }
 
+/// [`SupportDynamics`] on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Dynamics {
+    /// Internal support dynamics (the exact AMB closed loop) as extra states, trapezoidal rule.
+    Exact,
+    /// Support coefficients K(Ω), C(Ω) frozen at the spin speed (the paper's), Newmark.
+    Frozen,
+}
+
+/// [`StaticSupportModel`] on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum StaticModel {
+    /// Every support by its own static behaviour (integral action holds AMB sensors at zero).
+    Consistent,
+    /// Every support as its stiffness K(|W|) frozen at the spin speed (the paper's).
+    Frozen,
+}
+
+/// [`TransientStart`] on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Start {
+    /// At rest on the static state: the loads switch on at t = 0.
+    Rest,
+    /// On the synchronous steady state under the unbalance and rotor-fixed bows.
+    SteadyState,
+}
+
+/// The name of an option's value as on the command line (`steady-state`).
+fn cli_name(value: impl ValueEnum) -> String {
+    value
+        .to_possible_value()
+        .map(|v| v.get_name().to_owned())
+        .unwrap_or_default()
+}
+
 // --- Argument parsers (their errors are clap usage errors: exit code 2) -----------------------
 
 fn finite_number(text: &str) -> Result<f64, String> {
@@ -144,6 +227,24 @@ fn finite_number(text: &str) -> Result<f64, String> {
     } else {
         Err(format!("`{text}` is not finite"))
     }
+}
+
+/// A finite number for which `ok` holds, `what` describing the condition in the error.
+fn number_where(text: &str, ok: fn(f64) -> bool, what: &str) -> Result<f64, String> {
+    let value = finite_number(text)?;
+    if ok(value) {
+        Ok(value)
+    } else {
+        Err(format!("`{text}` is not {what}"))
+    }
+}
+
+fn positive_number(text: &str) -> Result<f64, String> {
+    number_where(text, |v| v > 0.0, "> 0")
+}
+
+fn non_negative_number(text: &str) -> Result<f64, String> {
+    number_where(text, |v| v >= 0.0, ">= 0")
 }
 
 fn at_least_one(text: &str) -> Result<usize, String> {
@@ -361,6 +462,71 @@ struct OrbitOutput {
     whirl: Vec<&'static str>,
 }
 
+#[derive(Serialize)]
+struct TransientOutput {
+    /// The model file, as given on the command line.
+    model: String,
+    speed: Option<f64>,
+    time_step: Option<f64>,
+    /// Time step × decimation.
+    sample_interval: Option<f64>,
+    revolutions: Option<f64>,
+    discarded_revolutions: Option<f64>,
+    steps_per_revolution: usize,
+    decimation: usize,
+    dynamics: String,
+    #[serde(rename = "static")]
+    static_model: String,
+    start: String,
+    sample_count: usize,
+    /// The bin spacing of the spectra [rad/s].
+    frequency_resolution: Option<f64>,
+    /// With `--samples`, else null.
+    times: Option<Vec<Option<f64>>>,
+    nodes: Vec<TransientNodeOutput>,
+}
+
+#[derive(Serialize)]
+struct TransientNodeOutput {
+    node: usize,
+    z: Option<f64>,
+    static_displacement: [Option<f64>; 2],
+    orbit: TimeOrbitOutput,
+    x: SpectrumOutput,
+    y: SpectrumOutput,
+    /// With `--samples`, else null.
+    samples: Option<SamplesOutput>,
+}
+
+/// [`Orbit`]: the extent of the recorded motion.
+#[derive(Serialize)]
+struct TimeOrbitOutput {
+    centre: [Option<f64>; 2],
+    peak_to_peak: [Option<f64>; 2],
+    max_radius: Option<f64>,
+}
+
+/// The Hann spectrum of one direction.
+#[derive(Serialize)]
+struct SpectrumOutput {
+    dominant: Option<PeakOutput>,
+    amplitude_1x: Option<f64>,
+    ratio_1x: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct PeakOutput {
+    frequency: Option<f64>,
+    interpolated_frequency: Option<f64>,
+    amplitude: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct SamplesOutput {
+    x: Vec<Option<f64>>,
+    y: Vec<Option<f64>>,
+}
+
 fn static_output(rotor: &Rotor, frozen_at: Option<f64>, solution: &StaticSolution) -> StaticOutput {
     let nodes = solution
         .displacements
@@ -543,13 +709,34 @@ fn default_nodes(rotor: &Rotor, unbalance: &UnbalanceLoad) -> Vec<usize> {
     nodes
 }
 
+/// Prefixes a model error with the file's name.
+fn in_file(model: &Path) -> impl Fn(rotordyn::Error) -> String + Copy + '_ {
+    move |e| format!("{}: {e}", model.display())
+}
+
+/// The `--node` options, checked against the rotor, or `default()` without any.
+fn output_nodes(
+    rotor: &Rotor,
+    requested: &[usize],
+    default: impl FnOnce() -> Vec<usize>,
+) -> Result<Vec<usize>, String> {
+    if requested.is_empty() {
+        return Ok(default());
+    }
+    requested
+        .iter()
+        .map(|&k| rotor.node_at(k, "--node"))
+        .collect::<rotordyn::Result<_>>()
+        .map_err(|e| e.to_string())
+}
+
 fn unbalance_output(
     model: &Path,
     speeds: &[f64],
     requested: &[usize],
 ) -> Result<UnbalanceOutput, String> {
     let (file, rotor) = load(model)?;
-    let in_file = |e: rotordyn::Error| format!("{}: {e}", model.display());
+    let in_file = in_file(model);
     let unbalance = file
         .unbalance_load(&rotor)
         .map_err(in_file)?
@@ -560,15 +747,7 @@ fn unbalance_output(
             )
         })?;
     let damping = file.rayleigh_damping(&rotor).map_err(in_file)?;
-    let nodes = if requested.is_empty() {
-        default_nodes(&rotor, &unbalance)
-    } else {
-        requested
-            .iter()
-            .map(|&k| rotor.node_at(k, "--node"))
-            .collect::<rotordyn::Result<_>>()
-            .map_err(|e| e.to_string())?
-    };
+    let nodes = output_nodes(&rotor, requested, || default_nodes(&rotor, &unbalance))?;
     let analysis_error =
         |e: rotordyn::Error| format!("unbalance response of {}: {e}", model.display());
     let mut response = HarmonicResponse::new(&rotor).map_err(analysis_error)?;
@@ -599,6 +778,172 @@ fn unbalance_output(
     })
 }
 
+/// The message of a failed time response; a divergence names its node and direction and hints
+/// at the likely cause.
+fn transient_error(model: &Path, rotor: &Rotor, dynamics: Dynamics, e: rotordyn::Error) -> String {
+    let message = format!("transient response of {}: {e}", model.display());
+    let rotordyn::Error::Diverged { dof, .. } = e else {
+        return message;
+    };
+    let place = if dof < rotor.n_dofs() {
+        let (node, d) = Dof::of_global(dof);
+        format!("node {node}, {}", d.name())
+    } else {
+        format!("internal support state {}", dof - rotor.n_dofs())
+    };
+    let hint = match dynamics {
+        Dynamics::Exact => {
+            "the exact closed loop is unstable at this speed (see `rotordyn modal`); try \
+             `--dynamics frozen`, the paper's support coefficients frozen at the speed"
+        }
+        Dynamics::Frozen => {
+            "the rotor on the frozen support coefficients is unstable at this speed (see \
+             `rotordyn modal --policy running-speed`)"
+        }
+    };
+    format!("{message} ({place}): {hint}")
+}
+
+/// The Hann spectrum of one recorded direction, its mean (the static part) removed.
+fn spectrum_output(samples: &[f64], interval: f64, speed: f64) -> rotordyn::Result<SpectrumOutput> {
+    let spectrum = Spectrum::of_zero_mean(samples, interval, Window::Hann)?;
+    let peak = |p: Peak| PeakOutput {
+        frequency: json_number(p.frequency),
+        interpolated_frequency: json_number(p.interpolated_frequency),
+        amplitude: json_number(p.amplitude),
+    };
+    // 1X above the Nyquist frequency of the samples: not resolved, null.
+    Ok(SpectrumOutput {
+        dominant: spectrum.dominant().map(peak),
+        amplitude_1x: spectrum
+            .amplitude_at(speed.abs())
+            .ok()
+            .and_then(json_number),
+        ratio_1x: spectrum.ratio(speed.abs()).ok().and_then(json_number),
+    })
+}
+
+fn transient_node_output(
+    rotor: &Rotor,
+    history: &TimeHistory,
+    k: usize,
+    samples: bool,
+) -> rotordyn::Result<TransientNodeOutput> {
+    let node = history.nodes[k];
+    let (x, y) = (&history.x[k], &history.y[k]);
+    let Orbit {
+        centre,
+        peak_to_peak,
+        max_radius,
+    } = Orbit::from_samples(x, y)?;
+    let spectrum = |v| spectrum_output(v, history.sample_interval, history.speed);
+    Ok(TransientNodeOutput {
+        node,
+        z: json_number(rotor.node_positions()[node]),
+        static_displacement: history.static_displacement[k].map(json_number),
+        orbit: TimeOrbitOutput {
+            centre: centre.map(json_number),
+            peak_to_peak: peak_to_peak.map(json_number),
+            max_radius: json_number(max_radius),
+        },
+        x: spectrum(x)?,
+        y: spectrum(y)?,
+        samples: samples.then(|| SamplesOutput {
+            x: json_numbers(x),
+            y: json_numbers(y),
+        }),
+    })
+}
+
+fn transient_output(args: &TransientArgs) -> Result<TransientOutput, String> {
+    let model = &args.model;
+    let (file, rotor) = load(model)?;
+    let in_file = in_file(model);
+    let unbalance = file.unbalance_load(&rotor).map_err(in_file)?;
+    let thermal = file.thermal_load(&rotor).map_err(in_file)?;
+    let damping = file.damping_matrix(&rotor).map_err(in_file)?;
+    let nodes = output_nodes(&rotor, &args.nodes, || {
+        let mut disks: Vec<usize> = rotor.disks().iter().map(|d| d.node).collect();
+        disks.sort_unstable();
+        disks.dedup();
+        if disks.is_empty() {
+            (0..rotor.n_nodes()).collect()
+        } else {
+            disks
+        }
+    })?;
+    let discard = args.discard.unwrap_or(args.revolutions / 2.0);
+    let steps = args.revolutions * args.steps_per_rev as f64;
+    let recorded = ((args.revolutions - discard).max(0.0) * args.steps_per_rev as f64
+        / args.decimation as f64
+        + 1.0)
+        * 2.0
+        * nodes.len() as f64;
+    if steps > MAX_STEPS || recorded > MAX_RECORDED {
+        return Err(format!(
+            "--revolutions {}: {steps:e} time steps recording {recorded:e} numbers is too much \
+             (at most {MAX_STEPS:e} steps and {MAX_RECORDED:e} numbers: fewer revolutions, \
+             steps per revolution or nodes, more discarded revolutions or --decimation)",
+            args.revolutions
+        ));
+    }
+    let mut response = TimeResponse::new(&rotor, args.speed)
+        .support_dynamics(match args.dynamics {
+            Dynamics::Exact => SupportDynamics::Exact,
+            Dynamics::Frozen => SupportDynamics::Frozen,
+        })
+        .static_support_model(match args.static_model {
+            StaticModel::Consistent => StaticSupportModel::Consistent,
+            StaticModel::Frozen => StaticSupportModel::FrozenAt {
+                frequency: args.speed.abs(),
+            },
+        })
+        .start(match args.start {
+            Start::Rest => TransientStart::Rest,
+            Start::SteadyState => TransientStart::SteadyState,
+        })
+        .steps_per_revolution(args.steps_per_rev)
+        .revolutions(args.revolutions)
+        .discard_revolutions(discard)
+        .decimation(args.decimation)
+        .output_nodes(nodes);
+    if let Some(unbalance) = unbalance {
+        response = response.unbalance(unbalance);
+    }
+    if let Some(thermal) = thermal {
+        response = response.thermal(thermal);
+    }
+    if let Some(c) = damping {
+        response = response.damping(c);
+    }
+    let analysis_error = |e| transient_error(model, &rotor, args.dynamics, e);
+    let time_step = response.step_size().map_err(analysis_error)?;
+    let history = response.run().map_err(analysis_error)?;
+    let sample_count = history.times.len();
+    Ok(TransientOutput {
+        model: model.display().to_string(),
+        speed: json_number(args.speed),
+        time_step: json_number(time_step),
+        sample_interval: json_number(history.sample_interval),
+        revolutions: json_number(args.revolutions),
+        discarded_revolutions: json_number(discard),
+        steps_per_revolution: args.steps_per_rev,
+        decimation: args.decimation,
+        dynamics: cli_name(args.dynamics),
+        static_model: cli_name(args.static_model),
+        start: cli_name(args.start),
+        sample_count,
+        frequency_resolution: json_number(
+            std::f64::consts::TAU / (sample_count as f64 * history.sample_interval),
+        ),
+        times: args.samples.then(|| json_numbers(&history.times)),
+        nodes: (0..history.nodes.len())
+            .map(|k| transient_node_output(&rotor, &history, k, args.samples))
+            .collect::<rotordyn::Result<_>>()
+            .map_err(analysis_error)?,
+    })
+}
+
 // --- Running ----------------------------------------------------------------------------------
 
 /// Reads and builds the model; the message names the file.
@@ -621,6 +966,7 @@ enum Output {
     Modal(ModalOutput),
     Campbell(CampbellOutput),
     Unbalance(UnbalanceOutput),
+    Transient(TransientOutput),
 }
 
 /// Runs the command: its output, or the message of what went wrong.
@@ -677,6 +1023,7 @@ fn run(command: &Command) -> Result<Output, String> {
             speeds,
             nodes,
         } => Output::Unbalance(unbalance_output(model, &speeds.0, nodes)?),
+        Command::Transient(args) => Output::Transient(transient_output(args)?),
     })
 }
 
