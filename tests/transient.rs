@@ -384,6 +384,7 @@ fn bad_input_is_a_named_error() {
     invalid(base().time_step(f64::NAN), "time step");
     invalid(base().revolutions(0.0), "revolutions");
     invalid(base().revolutions(f64::INFINITY), "revolutions");
+    invalid(base().revolutions(1e300), "number of steps");
     invalid(base().discard_revolutions(1.0), "discarded");
     invalid(base().discard_revolutions(-1.0), "discarded");
     invalid(base().steps_per_revolution(0), "steps per revolution");

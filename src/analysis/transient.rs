@@ -42,6 +42,9 @@ use faer::sparse::Triplet;
 use num_complex::Complex64;
 use std::f64::consts::TAU;
 
+/// Most time steps a [`TimeResponse`] takes.
+const MAX_STEPS: f64 = 1e12;
+
 /// How supports enter the time integration of [`TimeResponse`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum SupportDynamics {
@@ -359,7 +362,15 @@ impl<'a> TimeResponse<'a> {
             });
         }
         let period = TAU / speed.abs();
-        let steps = ((self.revolutions * period / dt).round() as usize).max(1);
+        let steps = (self.revolutions * period / dt).round();
+        if steps > MAX_STEPS {
+            return Err(Error::InvalidParameter {
+                field: "time response: number of steps (revolutions × steps per revolution)".into(),
+                value: steps,
+                reason: "must be at most 1e12",
+            });
+        }
+        let steps = (steps as usize).max(1);
         let discard = (self.discard * period / dt).round() as usize;
         let nodes = match &self.nodes {
             Some(n) => n.clone(),
@@ -672,9 +683,8 @@ struct Run<'o> {
 impl Run<'_> {
     fn record(&mut self, state: &mut impl Stepper) -> Result<()> {
         let kept = (self.steps + 1).saturating_sub(self.discard) / self.decimation + 1;
-        for v in self.x.iter_mut().chain(self.y.iter_mut()) {
-            v.reserve(kept);
-        }
+        self.x = crate::integrate::histories(self.x.len(), kept)?;
+        self.y = crate::integrate::histories(self.y.len(), kept)?;
         for step in 0..=self.steps {
             if step > 0 {
                 state.advance()?;

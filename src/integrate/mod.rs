@@ -68,6 +68,22 @@ use crate::model::GlobalMatrix;
 use faer::sparse::{SparseColMat, Triplet};
 use num_complex::Complex64;
 
+/// `count` empty histories with room for `samples` values each, or an error if that much
+/// memory cannot be had (a run asked for far too many samples).
+pub(crate) fn histories(count: usize, samples: usize) -> Result<Vec<Vec<f64>>> {
+    (0..count)
+        .map(|_| {
+            let mut v = Vec::new();
+            v.try_reserve_exact(samples).map_err(|_| Error::InvalidParameter {
+                field: "time history: samples".into(),
+                value: samples as f64,
+                reason: "cannot be stored: record fewer steps (decimation) or fewer outputs",
+            })?;
+            Ok(v)
+        })
+        .collect()
+}
+
 /// Rejects a vector of the wrong length or with a non-finite entry.
 fn check_vector(what: &str, x: &[f64], n: usize) -> Result<()> {
     if x.len() != n {

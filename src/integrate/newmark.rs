@@ -282,13 +282,13 @@ impl Newmark {
             Some(d) => d.clone(),
             None => (0..self.n_dofs()).collect(),
         };
-        let samples = steps / self.decimation + 1;
-        let series = || vec![Vec::with_capacity(samples); dofs.len()];
+        let samples = (steps / self.decimation).saturating_add(1);
+        let series = || super::histories(dofs.len(), samples);
         let mut r = Response {
-            times: Vec::with_capacity(samples),
-            displacements: series(),
-            velocities: series(),
-            accelerations: series(),
+            times: super::histories(1, samples)?.pop().unwrap_or_default(),
+            displacements: series()?,
+            velocities: series()?,
+            accelerations: series()?,
             dofs,
         };
         let record = |r: &mut Response, s: &NewmarkState<'_, L, H>| {

@@ -165,10 +165,10 @@ impl Trapezoidal {
             Some(d) => d.clone(),
             None => (0..self.n_states()).collect(),
         };
-        let samples = steps / self.decimation + 1;
+        let samples = (steps / self.decimation).saturating_add(1);
         let mut h = StateHistory {
-            times: Vec::with_capacity(samples),
-            states: vec![Vec::with_capacity(samples); indices.len()],
+            times: super::histories(1, samples)?.pop().unwrap_or_default(),
+            states: super::histories(indices.len(), samples)?,
             indices,
         };
         let record = |h: &mut StateHistory, s: &TrapezoidalState<'_, L>| {
