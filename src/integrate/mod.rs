@@ -74,11 +74,12 @@ pub(crate) fn histories(count: usize, samples: usize) -> Result<Vec<Vec<f64>>> {
     (0..count)
         .map(|_| {
             let mut v = Vec::new();
-            v.try_reserve_exact(samples).map_err(|_| Error::InvalidParameter {
-                field: "time history: samples".into(),
-                value: samples as f64,
-                reason: "cannot be stored: record fewer steps (decimation) or fewer outputs",
-            })?;
+            v.try_reserve_exact(samples)
+                .map_err(|_| Error::InvalidParameter {
+                    field: "time history: samples".into(),
+                    value: samples as f64,
+                    reason: "cannot be stored: record fewer steps (decimation) or fewer outputs",
+                })?;
             Ok(v)
         })
         .collect()
