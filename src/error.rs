@@ -138,14 +138,23 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
-    /// A file that cannot be read.
-    #[error("cannot read {path}: {message}")]
+    /// A file that cannot be read, or (figures, feature `plot`) written.
+    #[error("{}", io_display(.path, .message))]
     Io {
         /// The path as given.
         path: String,
-        /// The operating system's error message.
+        /// The operating system's error message; prefixed `write: ` when writing failed
+        /// (then the error reads `cannot write {path}: …` instead of `cannot read {path}: …`).
         message: String,
     },
+}
+
+/// The text of [`Error::Io`]: reading unless the message says `write: `.
+fn io_display(path: &str, message: &str) -> String {
+    match message.strip_prefix("write: ") {
+        Some(reason) => format!("cannot write {path}: {reason}"),
+        None => format!("cannot read {path}: {message}"),
+    }
 }
 
 /// Result alias with [`Error`].

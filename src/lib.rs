@@ -14,6 +14,8 @@ pub mod model;
 #[cfg(feature = "serde")]
 pub mod model_file;
 pub mod paper;
+#[cfg(feature = "plot")]
+pub mod plot;
 pub mod post;
 pub mod section;
 pub mod support;

@@ -14,6 +14,8 @@ mod modal;
 #[cfg(feature = "serde")]
 mod model_file;
 mod newmark;
+#[cfg(feature = "plot")]
+mod plot;
 mod post;
 mod properties;
 mod statics;
