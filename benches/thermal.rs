@@ -14,9 +14,10 @@ fn bench(c: &mut Criterion) {
         ("838 rad/s, stator frame", Frame::Stator { speed: 838.0 }),
     ] {
         let problem = paper::thermal_problem(&rotor, 100.0, frame).unwrap();
-        c.bench_function(&format!("paper AMB-rotor steady thermal solve, {name}"), |b| {
-            b.iter(|| black_box(problem.solve().unwrap()))
-        });
+        c.bench_function(
+            &format!("paper AMB-rotor steady thermal solve, {name}"),
+            |b| b.iter(|| black_box(problem.solve().unwrap())),
+        );
     }
     let field = paper::thermal_problem(&rotor, 100.0, Frame::Rotor)
         .unwrap()
