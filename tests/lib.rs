@@ -15,6 +15,8 @@ mod modal;
 mod model_file;
 mod newmark;
 mod paper_study;
+#[cfg(feature = "plot")]
+mod plot;
 mod post;
 mod properties;
 mod statics;
