@@ -1,107 +1,374 @@
-//! The paper study of Tang et al. (thermal → mechanical → rotordynamic), end to end.
+//! The paper study of Tang et al., end to end: thermal field → thermal moments → time
+//! responses of the paper rotor on its two magnetic bearings, Sections 3 and 4.
 //!
-//! **Work in progress.** The forced responses (bias-current, speed and temperature studies) and
-//! the figures arrive with the later parts of the crate. For now this example runs, on the
-//! paper's rotor (our reading of Table 1: 16 nodes, disk at node 8, AMBs at nodes 5 and 10,
-//! counted from 1; see `rotordyn::paper`) on two Table 1 magnetic bearings at 3 A:
+//! ```text
+//! cargo run --release --example paper_study [-- --out DIR]
+//! ```
 //!
-//! 1. the bearing coefficients at the study speeds (the content of Fig. 8 is in the
-//!    `amb_coefficients` example);
-//! 2. the static state under gravity (g = 10 m/s²) with integral action holding the sensors
-//!    (the consistent model, errata E13) and with K_amb frozen at 838 rad/s (the paper's);
-//! 3. the modes at 0 and 838 rad/s with the exact AMB closed loop and with the paper's frozen
-//!    coefficients, and the stability verdicts of both (errata E14).
+//! Writes into `target/paper_study/` (or DIR), as SVG and PNG with the data of each as CSV:
+//!
+//! - `fig08_amb_coefficients`: K_amb(ω), C_amb(ω) for the four bias currents (Fig. 8);
+//! - `fig07_campbell`: Campbell diagram with the bearings frozen at the running speed (the
+//!   paper's reading), the 1X line and the 1X critical speeds (Fig. 7);
+//! - per study (`bias_current`, `speed`, `ambient`) and variant (`paper`, `consistent`):
+//!   `<study>_<variant>_history` (X and Y at the disk node, last 5 revolutions),
+//!   `<study>_<variant>_orbit` and `<study>_<variant>_spectrum` (Figs. 10–18);
+//! - `summary.json` and `summary.csv`: per case the variant, bias current, speed, ambient,
+//!   peak-to-peak, orbit centre, dominant frequency, 1X amplitude, 1X share, the harmonic
+//!   solution's amplitude, the exact closed loop's largest Re λ and the run time.
+//!
+//! The rotor is our reading of Table 1 (`rotordyn::paper`, an assumption); the two variants
+//! and why both integrate with frozen bearing coefficients are explained in
+//! `rotordyn::paper::study`.
 
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use rotordyn::paper::study::{self, CaseResult, StudySettings, Variant};
+use rotordyn::plot::{Figure, Scale, Series, save_grid};
+use rotordyn::post::Window;
 use rotordyn::support::magnetic::Axis;
-use rotordyn::{MagneticBearing, Modal, StaticSupportModel, Statics, SupportPolicy, paper};
+use rotordyn::{Campbell, Dof, MagneticBearing, SupportPolicy, paper};
+use serde_json::json;
+use std::error::Error;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
 
-fn main() -> Result<(), rotordyn::Error> {
-    let ib = 3.0;
-    let rotor = paper::rotor(ib)?;
-    let amb = MagneticBearing::paper_table1(ib)?;
-    let shaft_mass: f64 = rotor.elements().iter().map(|e| e.mass()).sum();
-    println!("rotordyn paper study: work in progress (forced responses and figures pending).");
-    println!(
-        "paper rotor: {} nodes, {} elements, shaft mass {shaft_mass:.4} kg, total {:.4} kg",
-        rotor.n_nodes(),
-        rotor.elements().len(),
-        rotor.total_mass()
-    );
-    println!(
-        "AMB (Table 1, Ib = {ib} A): k_x = {:.5e} N/m, k_i = {:.5} N/A",
-        amb.displacement_stiffness(),
-        amb.current_stiffness()
-    );
-    for omega in [628.0, 838.0, 1047.0, 1257.0] {
-        let c = amb.equivalent_coefficients(Axis::X, omega)?;
-        println!(
-            "  omega = {omega:6.0} rad/s: K_amb = {:.4e} N/m, C_amb = {:.4e} N s/m",
-            c.stiffness, c.damping
-        );
+type Res<T> = Result<T, Box<dyn Error>>;
+
+/// Writes `columns` (header, values) as CSV.
+fn write_csv(path: &Path, columns: &[(String, Vec<f64>)]) -> Res<()> {
+    let mut text = columns
+        .iter()
+        .map(|c| c.0.as_str())
+        .collect::<Vec<_>>()
+        .join(",");
+    text.push('\n');
+    let rows = columns.iter().map(|c| c.1.len()).max().unwrap_or(0);
+    for i in 0..rows {
+        let row: Vec<String> = columns
+            .iter()
+            .map(|c| c.1.get(i).map_or(String::new(), |v| format!("{v:e}")))
+            .collect();
+        writeln!(text, "{}", row.join(","))?;
     }
+    std::fs::write(path, text)?;
+    Ok(())
+}
 
-    let consistent = Statics::new(&rotor).solve()?;
-    let frozen = Statics::new(&rotor)
-        .support_model(StaticSupportModel::FrozenAt { frequency: 838.0 })
+/// Fig. 8: K_amb and C_amb against frequency.
+fn amb_coefficients(out: &Path) -> Res<()> {
+    // From 100 rad/s: below ~126 rad/s C_amb is large and negative (Im H < 0), see errata E7.
+    let omega: Vec<f64> = (0..240)
+        .map(|i| 10f64.powf(2.0 + 2.3 * i as f64 / 239.0))
+        .collect();
+    let (mut k_fig, mut c_fig) = (
+        Figure::new(
+            "AMB equivalent stiffness (Fig. 8a)",
+            "ω [rad/s]",
+            "K_amb [N/m]",
+        )
+        .x_scale(Scale::Log10),
+        Figure::new(
+            "AMB equivalent damping (Fig. 8b)",
+            "ω [rad/s]",
+            "C_amb [N·s/m]",
+        )
+        .x_scale(Scale::Log10),
+    );
+    let mut columns = vec![("omega".to_string(), omega.clone())];
+    for ib in [2.0, 2.5, 3.0, 3.5] {
+        let amb = MagneticBearing::paper_table1(ib)?;
+        let (mut k, mut c) = (Vec::new(), Vec::new());
+        for &w in &omega {
+            let e = amb.equivalent_coefficients(Axis::X, w)?;
+            k.push(e.stiffness);
+            c.push(e.damping);
+        }
+        k_fig = k_fig.series(Series::line(
+            format!("Ib = {ib} A"),
+            omega.clone(),
+            k.clone(),
+        ));
+        c_fig = c_fig.series(Series::line(
+            format!("Ib = {ib} A"),
+            omega.clone(),
+            c.clone(),
+        ));
+        columns.push((format!("k_amb_{ib}A"), k));
+        columns.push((format!("c_amb_{ib}A"), c));
+    }
+    write_csv(&out.join("fig08_amb_coefficients.csv"), &columns)?;
+    save_grid(&[k_fig, c_fig], 2, out.join("fig08_amb_coefficients"))?;
+    Ok(())
+}
+
+/// Fig. 7: Campbell diagram, bearings frozen at the running speed.
+fn campbell(out: &Path) -> Res<()> {
+    let rotor = paper::rotor(3.0)?;
+    // From 150 rad/s: below 126 rad/s the frozen C_amb is negative.
+    let speeds: Vec<f64> = (0..=54).map(|i| 150.0 + 25.0 * i as f64).collect();
+    let diagram = Campbell::new(&rotor)
+        .speeds(speeds.clone())
+        .modes(6)
+        .policy(SupportPolicy::RunningSpeed)
         .solve()?;
-    println!("static state under gravity at the disk (node 8):");
-    println!(
-        "  consistent (sensors held): y = {:+.4e} m; frozen K_amb(838): y = {:+.4e} m",
-        consistent.displacements[paper::DISK_NODE][1],
-        frozen.displacements[paper::DISK_NODE][1]
+    let mut fig = Figure::new(
+        "Campbell diagram (damped), Ib = 3 A, K_amb, C_amb at the running speed (Fig. 7)",
+        "spin speed Ω [rad/s]",
+        "damped natural frequency [rad/s]",
     );
-    for (s, at) in rotor.supports().iter().enumerate() {
-        let force = consistent.support_forces[s][1];
-        let current = amb.control_current(Axis::Y, -force, 0.0)?;
-        println!(
-            "  AMB at node {}: carries {force:.3} N with coil control current {current:+.4} A; \
-             the frozen model sags {:.3} um there",
-            at.node + 1,
-            -frozen.displacements[at.node][1] * 1e6
-        );
+    let mut columns = vec![("speed".to_string(), speeds.clone())];
+    for (k, b) in diagram.branches.iter().enumerate() {
+        let name = format!("mode {} ({:?})", k + 1, b.whirl).to_lowercase();
+        fig = fig.series(Series::line(
+            name,
+            speeds.clone(),
+            b.damped_frequency.clone(),
+        ));
+        columns.push((format!("mode{}", k + 1), b.damped_frequency.clone()));
+    }
+    let top = speeds.last().copied().unwrap_or(1.0);
+    fig = fig.series(Series::dashed("1X", vec![0.0, top], vec![0.0, top]));
+    let crit: Vec<_> = diagram
+        .critical_speeds
+        .iter()
+        .filter(|c| c.order == 1.0)
+        .collect();
+    if !crit.is_empty() {
+        fig = fig.series(Series::points(
+            "1X critical speeds",
+            crit.iter().map(|c| c.speed).collect(),
+            crit.iter().map(|c| c.frequency).collect(),
+        ));
+    }
+    write_csv(&out.join("fig07_campbell.csv"), &columns)?;
+    fig.save(out.join("fig07_campbell"))?;
+    Ok(())
+}
+
+/// The legend label of a case in its study.
+fn label(study: &str, r: &CaseResult) -> String {
+    let c = r.summary.case;
+    match study {
+        "bias_current" => format!("Ib = {} A", c.bias_current),
+        "speed" => format!("Ω = {} rad/s", c.speed),
+        _ => format!("T_amb = {} °C", c.ambient),
+    }
+}
+
+/// Figs. 10–18: histories, orbits and spectra of one study and variant.
+fn study_figures(out: &Path, study: &str, variant: Variant, results: &[&CaseResult]) -> Res<()> {
+    let stem = format!("{study}_{}", variant.name());
+    let title = |what: &str| {
+        format!(
+            "{what}, disk node, {} study ({} model)",
+            study.replace('_', " "),
+            variant.name()
+        )
+    };
+    let um = 1e6;
+    let (mut hx, mut hy) = (
+        Figure::new(title("X displacement"), "t [s]", "x [µm]"),
+        Figure::new(title("Y displacement"), "t [s]", "y [µm]"),
+    );
+    let mut orbit = Figure::new(title("Shaft orbit"), "x [µm]", "y [µm]").equal_aspect();
+    let mut spectra = [
+        Figure::new(title("X spectrum"), "ω [rad/s]", "amplitude [µm]"),
+        Figure::new(title("Y spectrum"), "ω [rad/s]", "amplitude [µm]"),
+    ];
+    let (mut history_csv, mut spectrum_csv) = (Vec::new(), Vec::new());
+    for r in results {
+        let h = &r.history;
+        let node = paper::DISK_NODE;
+        let name = label(study, r);
+        // The last 5 revolutions, time from the start of the kept record.
+        let keep = (5.0 * std::f64::consts::TAU / h.speed.abs() / h.sample_interval) as usize;
+        let from = h.times.len().saturating_sub(keep);
+        let t: Vec<f64> = h.times[from..].iter().map(|t| t - h.times[from]).collect();
+        let x: Vec<f64> = h.x[0][from..].iter().map(|v| v * um).collect();
+        let y: Vec<f64> = h.y[0][from..].iter().map(|v| v * um).collect();
+        hx = hx.series(Series::line(name.clone(), t.clone(), x.clone()));
+        hy = hy.series(Series::line(name.clone(), t.clone(), y.clone()));
+        orbit = orbit.series(Series::line(name.clone(), x.clone(), y.clone()));
+        history_csv.push((format!("t [{name}]"), t));
+        history_csv.push((format!("x_m [{name}]"), h.x[0][from..].to_vec()));
+        history_csv.push((format!("y_m [{name}]"), h.y[0][from..].to_vec()));
+        for (k, (dof, tag)) in [(Dof::X, "x"), (Dof::Y, "y")].into_iter().enumerate() {
+            let s = h.spectrum(node, dof, Window::Hann)?;
+            let upto = s
+                .frequencies
+                .iter()
+                .position(|&w| w > 5.0 * h.speed.abs())
+                .unwrap_or(s.frequencies.len());
+            let w = s.frequencies[..upto].to_vec();
+            let a: Vec<f64> = s.amplitudes[..upto].iter().map(|v| v * um).collect();
+            spectra[k] = spectra[k]
+                .clone()
+                .series(Series::line(name.clone(), w.clone(), a));
+            spectrum_csv.push((format!("omega [{name}]"), w));
+            spectrum_csv.push((
+                format!("{tag}_amplitude_m [{name}]"),
+                s.amplitudes[..upto].to_vec(),
+            ));
+        }
+    }
+    write_csv(&out.join(format!("{stem}_history.csv")), &history_csv)?;
+    write_csv(&out.join(format!("{stem}_spectrum.csv")), &spectrum_csv)?;
+    save_grid(&[hx, hy], 1, out.join(format!("{stem}_history")))?;
+    orbit
+        .size(700, 700)
+        .save(out.join(format!("{stem}_orbit")))?;
+    save_grid(&spectra, 2, out.join(format!("{stem}_spectrum")))?;
+    Ok(())
+}
+
+fn main() -> Res<()> {
+    let started = Instant::now();
+    let args: Vec<String> = std::env::args().collect();
+    let out = match args.iter().position(|a| a == "--out") {
+        Some(i) => PathBuf::from(args.get(i + 1).ok_or("--out needs a directory")?),
+        None => PathBuf::from("target/paper_study"),
+    };
+    std::fs::create_dir_all(&out)?;
+    amb_coefficients(&out)?;
+    campbell(&out)?;
+
+    let settings = StudySettings::default();
+    let mut jobs = Vec::new();
+    for variant in [Variant::Paper, Variant::Consistent] {
+        for (name, cases) in study::section4_cases(variant) {
+            jobs.extend(cases.into_iter().map(|c| (name, c)));
+        }
+    }
+    let bar = ProgressBar::new(jobs.len() as u64).with_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} cases ({elapsed})")?
+            .progress_chars("=> "),
+    );
+    bar.set_message("paper study");
+    let results: Vec<(&str, CaseResult)> = jobs
+        .par_iter()
+        .map(|(name, case)| {
+            let r = study::run_case(case, &settings).map(|r| (*name, r));
+            bar.inc(1);
+            r
+        })
+        .collect::<Result<_, _>>()?;
+    bar.finish_and_clear();
+
+    for variant in [Variant::Paper, Variant::Consistent] {
+        for name in ["bias_current", "speed", "ambient"] {
+            let of: Vec<&CaseResult> = results
+                .iter()
+                .filter(|(n, r)| *n == name && r.summary.case.variant == variant)
+                .map(|(_, r)| r)
+                .collect();
+            study_figures(&out, name, variant, &of)?;
+        }
     }
 
-    for (speed, policy, label) in [
-        (0.0, SupportPolicy::Exact, "exact closed loop"),
-        (838.0, SupportPolicy::Exact, "exact closed loop"),
-        (
-            838.0,
-            SupportPolicy::RunningSpeed,
-            "frozen K_amb, C_amb (paper)",
-        ),
-    ] {
-        let sol = Modal::new(&rotor)
-            .speed(speed)
-            .modes(40)
-            .policy(policy)
-            .solve()?;
+    // Summary: JSON, CSV and a table on stdout.
+    let mut table = String::from(
+        "variant,study,bias_current_A,speed_rad_s,ambient_C,p2p_x_m,p2p_y_m,centre_x_m,centre_y_m,\
+         dominant_rad_s,amp_1x_x_m,amp_1x_y_m,ratio_1x,harmonic_x_m,harmonic_y_m,exact_max_re_1_s,run_time_s\n",
+    );
+    let mut cases = Vec::new();
+    println!(
+        "{:<10} {:<12} {:>4} {:>6} {:>5} | {:>9} {:>9} | {:>10} {:>10} | {:>9} {:>9} {:>6} | {:>8} {:>6}",
+        "variant",
+        "study",
+        "Ib",
+        "Ω",
+        "T",
+        "p2p x µm",
+        "p2p y µm",
+        "centre x",
+        "centre y µm",
+        "1X x µm",
+        "harm. µm",
+        "1X sh",
+        "exact Re",
+        "t [s]"
+    );
+    for (name, r) in &results {
+        let s = &r.summary;
+        let c = s.case;
         println!(
-            "modes at {speed} rad/s, {label}: largest Re(lambda) = {:.1} 1/s, {}",
-            sol.stability.max_real_part,
-            if sol.stability.stable {
-                "stable"
-            } else {
-                "UNSTABLE"
-            }
+            "{:<10} {:<12} {:>4} {:>6} {:>5} | {:>9.4} {:>9.4} | {:>10.4} {:>10.4} | {:>9.4} {:>9.4} {:>6.4} | {:>8.1} {:>6.3}",
+            c.variant.name(),
+            name,
+            c.bias_current,
+            c.speed,
+            c.ambient,
+            s.peak_to_peak[0] * 1e6,
+            s.peak_to_peak[1] * 1e6,
+            s.orbit_centre[0] * 1e6,
+            s.orbit_centre[1] * 1e6,
+            s.amplitude_1x[0] * 1e6,
+            s.harmonic_amplitude[0] * 1e6,
+            s.ratio_1x[0].min(s.ratio_1x[1]),
+            s.exact_max_real_part,
+            s.run_time
         );
-        for m in sol.modes.iter().take(6) {
-            println!(
-                "  {:10.2} rad/s  zeta {:+.4}  log dec {:+.4}  {}",
-                m.damped_frequency,
-                m.damping_ratio,
-                m.log_dec,
-                m.whirl.name()
-            );
-        }
-        if let Some(i) = sol.stability.least_damped {
-            let m = &sol.modes[i];
-            println!(
-                "  least damped: {:.2} rad/s, zeta {:+.4} ({})",
-                m.damped_frequency,
-                m.damping_ratio,
-                m.whirl.name()
-            );
-        }
+        writeln!(
+            table,
+            "{},{name},{},{},{},{:e},{:e},{:e},{:e},{},{:e},{:e},{},{:e},{:e},{},{}",
+            c.variant.name(),
+            c.bias_current,
+            c.speed,
+            c.ambient,
+            s.peak_to_peak[0],
+            s.peak_to_peak[1],
+            s.orbit_centre[0],
+            s.orbit_centre[1],
+            s.dominant_frequency[0],
+            s.amplitude_1x[0],
+            s.amplitude_1x[1],
+            s.ratio_1x[0].min(s.ratio_1x[1]),
+            s.harmonic_amplitude[0],
+            s.harmonic_amplitude[1],
+            s.exact_max_real_part,
+            s.run_time
+        )?;
+        cases.push(json!({
+            "variant": c.variant.name(),
+            "study": name,
+            "bias_current_A": c.bias_current,
+            "speed_rad_s": c.speed,
+            "ambient_C": c.ambient,
+            "peak_to_peak_m": {"x": s.peak_to_peak[0], "y": s.peak_to_peak[1]},
+            "orbit_centre_m": {"x": s.orbit_centre[0], "y": s.orbit_centre[1]},
+            "dominant_frequency_rad_s": {"x": s.dominant_frequency[0], "y": s.dominant_frequency[1]},
+            "amplitude_1x_m": {"x": s.amplitude_1x[0], "y": s.amplitude_1x[1]},
+            "ratio_1x": {"x": s.ratio_1x[0], "y": s.ratio_1x[1]},
+            "harmonic_amplitude_m": {"x": s.harmonic_amplitude[0], "y": s.harmonic_amplitude[1]},
+            "static_displacement_m": {"x": s.static_displacement[0], "y": s.static_displacement[1]},
+            "exact_closed_loop_max_real_part_1_s": s.exact_max_real_part,
+            "mean_rotor_temperature_C": s.mean_rotor_temperature,
+            "disk_thermal_moment_m_x_N_m": s.disk_thermal_moment,
+            "run_time_s": s.run_time,
+        }));
     }
+    std::fs::write(out.join("summary.csv"), table)?;
+    let summary = json!({
+        "rotor": "Tang et al. Table 1, our reading (rotordyn::paper)",
+        "settings": {
+            "revolutions": settings.revolutions,
+            "discarded_revolutions": settings.discard,
+            "steps_per_revolution": settings.steps_per_revolution,
+            "rayleigh_damping_ratio": settings.damping_ratio,
+        },
+        "cases": cases,
+        "total_run_time_s": started.elapsed().as_secs_f64(),
+    });
+    std::fs::write(
+        out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)? + "\n",
+    )?;
+    println!(
+        "figures, CSV and summary.json in {} ({:.1} s)",
+        out.display(),
+        started.elapsed().as_secs_f64()
+    );
     Ok(())
 }
