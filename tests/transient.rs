@@ -37,6 +37,21 @@ fn amb_rotor() -> Rotor {
         .unwrap()
 }
 
+/// The exact synchronous response to `unbalance` with the extra damping `c`.
+fn harmonic(
+    rotor: &Rotor,
+    c: &GlobalMatrix,
+    unbalance: &UnbalanceLoad,
+    speed: f64,
+) -> Vec<Complex64> {
+    HarmonicResponse::new(rotor)
+        .unwrap()
+        .damping(c)
+        .unwrap()
+        .unbalance(unbalance, speed)
+        .unwrap()
+}
+
 /// Largest deviation of the recorded (x, y) at `node` from `Re(Q e^{jΩt})`, relative to |Q_x|.
 fn deviation(h: &TimeHistory, q: &[Complex64], node: usize) -> f64 {
     let k = h.nodes.iter().position(|&n| n == node).unwrap();
@@ -91,12 +106,7 @@ fn frozen_response_converges_to_the_harmonic_solution_at_second_order() {
     let (rotor, c) = flexible_rotor();
     let speed = 300.0;
     let unbalance = UnbalanceLoad::new(&rotor, vec![Unbalance::disk(3, 10.0, 1e-5, 0.3)]).unwrap();
-    let q = HarmonicResponse::new(&rotor)
-        .unwrap()
-        .damping(&c)
-        .unwrap()
-        .unbalance(&unbalance, speed)
-        .unwrap();
+    let q = harmonic(&rotor, &c, &unbalance, speed);
     let response = TimeResponse::new(&rotor, speed)
         .support_dynamics(SupportDynamics::Frozen)
         .damping(c)
@@ -120,12 +130,7 @@ fn exact_closed_loop_response_converges_to_the_harmonic_solution_at_second_order
     .matrix(&rotor, RayleighBasis::Structural)
     .unwrap();
     let unbalance = UnbalanceLoad::new(&rotor, vec![Unbalance::disk(2, 1.0, 1e-4, 0.0)]).unwrap();
-    let q = HarmonicResponse::new(&rotor)
-        .unwrap()
-        .damping(&c)
-        .unwrap()
-        .unbalance(&unbalance, speed)
-        .unwrap();
+    let q = harmonic(&rotor, &c, &unbalance, speed);
     let response = TimeResponse::new(&rotor, speed)
         .damping(c)
         .unbalance(unbalance);
@@ -161,12 +166,7 @@ fn a_steady_state_start_is_on_the_harmonic_solution_from_the_first_step() {
     let (rotor, c) = flexible_rotor();
     let speed = 300.0;
     let unbalance = UnbalanceLoad::new(&rotor, vec![Unbalance::disk(3, 10.0, 1e-5, 0.0)]).unwrap();
-    let q = HarmonicResponse::new(&rotor)
-        .unwrap()
-        .damping(&c)
-        .unwrap()
-        .unbalance(&unbalance, speed)
-        .unwrap();
+    let q = harmonic(&rotor, &c, &unbalance, speed);
     for d in [SupportDynamics::Frozen, SupportDynamics::Exact] {
         let h = TimeResponse::new(&rotor, speed)
             .support_dynamics(d)
