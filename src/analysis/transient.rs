@@ -354,13 +354,7 @@ impl<'a> TimeResponse<'a> {
                 reason: "must be less than the revolutions run",
             });
         }
-        if self.decimation == 0 {
-            return Err(Error::InvalidParameter {
-                field: "time response: decimation".into(),
-                value: 0.0,
-                reason: "must be >= 1",
-            });
-        }
+        crate::integrate::check_recording("time response", self.decimation, self.bound)?;
         let period = TAU / speed.abs();
         let steps = (self.revolutions * period / dt).round();
         if steps > MAX_STEPS {
@@ -403,19 +397,12 @@ impl<'a> TimeResponse<'a> {
             x: vec![Vec::new(); nodes.len()],
             y: vec![Vec::new(); nodes.len()],
         };
+        let harmonic_free = free.restrict_vector(&harmonic);
         let load = RotorLoad {
             harmonic: HarmonicLoad {
                 omega: speed.abs(),
-                cos: free
-                    .restrict_vector(&harmonic)
-                    .iter()
-                    .map(|f| f.re)
-                    .collect(),
-                sin: free
-                    .restrict_vector(&harmonic)
-                    .iter()
-                    .map(|f| -f.im)
-                    .collect(),
+                cos: harmonic_free.iter().map(|f| f.re).collect(),
+                sin: harmonic_free.iter().map(|f| -f.im).collect(),
             },
             extra,
             global: vec![0.0; rotor.n_dofs()],

@@ -85,6 +85,26 @@ pub(crate) fn histories(count: usize, samples: usize) -> Result<Vec<Vec<f64>>> {
         .collect()
 }
 
+/// Rejects a decimation of 0 and a divergence bound that is NaN or not > 0; `what` names the
+/// integrator.
+pub(crate) fn check_recording(what: &str, decimation: usize, bound: f64) -> Result<()> {
+    if decimation == 0 {
+        return Err(Error::InvalidParameter {
+            field: format!("{what}: decimation"),
+            value: 0.0,
+            reason: "must be >= 1",
+        });
+    }
+    if bound.is_nan() || bound <= 0.0 {
+        return Err(Error::InvalidParameter {
+            field: format!("{what}: divergence bound"),
+            value: bound,
+            reason: "must be > 0",
+        });
+    }
+    Ok(())
+}
+
 /// Rejects a vector of the wrong length or with a non-finite entry.
 fn check_vector(what: &str, x: &[f64], n: usize) -> Result<()> {
     if x.len() != n {

@@ -340,20 +340,7 @@ impl Newmark {
         crate::error::positive("Newmark time step", dt)?;
         crate::error::positive("Newmark beta", beta)?;
         crate::error::non_negative("Newmark gamma", gamma)?;
-        if self.decimation == 0 {
-            return Err(Error::InvalidParameter {
-                field: "Newmark decimation".into(),
-                value: 0.0,
-                reason: "must be >= 1",
-            });
-        }
-        if self.bound.is_nan() || self.bound <= 0.0 {
-            return Err(Error::InvalidParameter {
-                field: "Newmark divergence bound".into(),
-                value: self.bound,
-                reason: "must be > 0",
-            });
-        }
+        super::check_recording("Newmark", self.decimation, self.bound)?;
         if let Some(&d) = self.output.iter().flatten().find(|&&d| d >= n) {
             return Err(Error::InvalidParameter {
                 field: "Newmark output DOF".into(),

@@ -201,20 +201,7 @@ impl Trapezoidal {
         let n = self.n_states();
         let dt = self.dt;
         crate::error::positive("trapezoidal rule: time step", dt)?;
-        if self.decimation == 0 {
-            return Err(Error::InvalidParameter {
-                field: "trapezoidal rule: decimation".into(),
-                value: 0.0,
-                reason: "must be >= 1",
-            });
-        }
-        if self.bound.is_nan() || self.bound <= 0.0 {
-            return Err(Error::InvalidParameter {
-                field: "trapezoidal rule: divergence bound".into(),
-                value: self.bound,
-                reason: "must be > 0",
-            });
-        }
+        super::check_recording("trapezoidal rule", self.decimation, self.bound)?;
         let bounded = self.bounded.clone().unwrap_or(0..n);
         if bounded.end > n {
             return Err(Error::InvalidParameter {
