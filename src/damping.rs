@@ -87,22 +87,33 @@ impl RayleighDamping {
         xi1: f64,
         xi2: f64,
     ) -> Result<(Self, [f64; 2])> {
-        let modes = UndampedModal::new(rotor)
-            .support_frequency(support_frequency)
-            .solve()?;
-        let mut distinct: Vec<f64> = Vec::new();
-        for w in modes
-            .iter()
-            .map(|m| m.natural_frequency)
-            .filter(|w| *w > 0.0)
-        {
-            if distinct.last().is_none_or(|&last| w > last * (1.0 + 1e-6)) {
-                distinct.push(w);
+        // The lowest modes, more of them while rigid-body zeros and degenerate pairs leave
+        // fewer than two distinct positive frequencies.
+        let n = rotor.free_lateral_dofs().len();
+        let mut count = 12;
+        let distinct = loop {
+            let modes = UndampedModal::new(rotor)
+                .support_frequency(support_frequency)
+                .modes(count.min(n))
+                .solve()?;
+            let mut distinct: Vec<f64> = Vec::new();
+            for w in modes
+                .iter()
+                .map(|m| m.natural_frequency)
+                .filter(|w| *w > 0.0)
+            {
+                if distinct.last().is_none_or(|&last| w > last * (1.0 + 1e-6)) {
+                    distinct.push(w);
+                }
+                if distinct.len() == 2 {
+                    break;
+                }
             }
-            if distinct.len() == 2 {
-                break;
+            if distinct.len() == 2 || count >= n {
+                break distinct;
             }
-        }
+            count *= 4;
+        };
         let [w1, w2] = distinct[..] else {
             return Err(Error::Numerical {
                 what: "rayleigh damping",

@@ -103,6 +103,23 @@ pub enum Error {
         /// The underlying reason.
         reason: String,
     },
+    /// An analysis that would need more memory than its limit: refused before allocating.
+    #[error(
+        "{what}: a problem of {size} unknowns would need {:.3e} bytes, more than the limit of \
+         {:.3e} bytes; {hint}", .bytes, .limit
+    )]
+    TooLarge {
+        /// Which computation.
+        what: &'static str,
+        /// Number of unknowns (free DOFs) of the problem.
+        size: usize,
+        /// Estimated memory \[bytes\].
+        bytes: f64,
+        /// The limit it exceeds \[bytes\].
+        limit: f64,
+        /// What to do instead.
+        hint: &'static str,
+    },
     /// A model file (TOML, feature `serde`) that is not a valid model: a syntax error, an
     /// unknown key, a value of the wrong type, or a value the model rejects.
     #[error("model file line {line}, column {column}: {message}")]

@@ -310,21 +310,79 @@ fn norm_1(a: &GlobalMatrix) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Diagonal similarity balancing of the rows and columns `first..` of a dense square matrix
-/// (Parlett & Reinsch 1969, the scaling step of LAPACK's `gebal`): finds `D = diag(2^k)`
-/// (ones before `first`) so that `D⁻¹ A D` has rows and columns of comparable norm. Returns `D`;
-/// an eigenvector `y` of the scaled matrix is the eigenvector `D y` of `A`.
-pub(crate) fn balance(a: &mut faer::Mat<f64>, first: usize) -> Vec<f64> {
+/// Scales `a` in place to `R a S` with every row and column of largest magnitude ≈ 1 (Ruiz 2001:
+/// repeated division by the square roots of the row and column maxima), returning `(R, S)`.
+/// States of very different units (displacements, velocities, controller states) otherwise
+/// make the factorization look singular.
+pub(crate) fn ruiz_equilibrate(a: &mut GlobalMatrix) -> (Vec<f64>, Vec<f64>) {
+    let n = a.nrows();
+    let (mut rows, mut cols) = (vec![1.0; n], vec![1.0; n]);
+    for _ in 0..20 {
+        let mut row_max = vec![0.0f64; n];
+        let mut col_max = vec![0.0f64; n];
+        for (j, col) in col_max.iter_mut().enumerate() {
+            for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
+                row_max[i] = row_max[i].max(v.abs());
+                *col = col.max(v.abs());
+            }
+        }
+        let factor = |m: f64| {
+            if m > 0.0 && m.is_finite() {
+                1.0 / m.sqrt()
+            } else {
+                1.0
+            }
+        };
+        let r: Vec<f64> = row_max.into_iter().map(factor).collect();
+        let c: Vec<f64> = col_max.into_iter().map(factor).collect();
+        if r.iter().chain(&c).all(|s| (s - 1.0).abs() < 1e-3) {
+            break;
+        }
+        scale_rows(a, &r);
+        for (j, &cj) in c.iter().enumerate() {
+            a.val_of_col_mut(j).iter_mut().for_each(|v| *v *= cj);
+        }
+        rows.iter_mut().zip(&r).for_each(|(s, f)| *s *= f);
+        cols.iter_mut().zip(&c).for_each(|(s, f)| *s *= f);
+    }
+    (rows, cols)
+}
+
+/// `a ← diag(r) a`.
+pub(crate) fn scale_rows(a: &mut GlobalMatrix, r: &[f64]) {
+    for j in 0..a.ncols() {
+        let (symbolic, values) = a.parts_mut();
+        let rows = symbolic.row_idx_of_col_raw(j);
+        let range = symbolic.col_range(j);
+        for (&i, v) in rows.iter().zip(&mut values[range]) {
+            *v *= r[i];
+        }
+    }
+}
+
+/// Diagonal similarity balancing of a dense square matrix, real or complex (Parlett & Reinsch
+/// 1969, the scaling step of LAPACK's `gebal`): finds `D = diag(2^k)` so that `D⁻¹ A D` has
+/// rows and columns of comparable norm, and applies it in place. Powers of two keep the
+/// scaling exact. Returns `D`; an eigenvector `y` of the scaled matrix is the eigenvector `D y`
+/// of `A`, and the eigenvalues are unchanged.
+///
+/// Balancing is what keeps the small eigenvalues of a badly scaled model (a nearly massless
+/// shaft under a heavy disk, cond(M) ~ 1e11) accurate: without it the QR iteration's backward
+/// error, ε‖A‖, is dominated by the largest entries and swamps them.
+pub(crate) fn balance<T>(a: &mut faer::Mat<T>) -> Vec<f64>
+where
+    T: Copy + std::ops::MulAssign<f64> + std::ops::DivAssign<f64> + Abs,
+{
     let n = a.nrows();
     let mut d = vec![1.0; n];
     for _ in 0..100 {
         let mut converged = true;
-        for i in first..n {
+        for i in 0..n {
             let (mut c, mut r) = (0.0, 0.0);
             for j in 0..n {
                 if j != i {
-                    c += a[(j, i)].abs();
-                    r += a[(i, j)].abs();
+                    c += a[(j, i)].abs_value();
+                    r += a[(i, j)].abs_value();
                 }
             }
             if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
@@ -355,6 +413,25 @@ pub(crate) fn balance(a: &mut faer::Mat<f64>, first: usize) -> Vec<f64> {
         }
     }
     d
+}
+
+/// A magnitude for [`balance`]: |x| of a real, |re| + |im| of a complex entry (LAPACK's
+/// cheap complex norm).
+pub(crate) trait Abs {
+    /// The magnitude.
+    fn abs_value(&self) -> f64;
+}
+
+impl Abs for f64 {
+    fn abs_value(&self) -> f64 {
+        self.abs()
+    }
+}
+
+impl Abs for num_complex::Complex64 {
+    fn abs_value(&self) -> f64 {
+        self.re.abs() + self.im.abs()
+    }
 }
 
 #[cfg(test)]

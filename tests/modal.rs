@@ -436,7 +436,12 @@ fn shift_invert_solver_finds_the_same_lowest_modes() {
         )
         .build()
         .unwrap();
-    let dense = Modal::new(&rotor).speed(1000.0).modes(12).solve().unwrap();
+    let dense = Modal::new(&rotor)
+        .speed(1000.0)
+        .modes(12)
+        .solver(EigenSolver::Dense)
+        .solve()
+        .unwrap();
     let partial = Modal::new(&rotor)
         .speed(1000.0)
         .modes(12)
@@ -445,24 +450,48 @@ fn shift_invert_solver_finds_the_same_lowest_modes() {
         .unwrap();
     assert_eq!(partial.modes.len(), 12);
     for (d, p) in dense.modes.iter().zip(&partial.modes) {
-        assert_rel(p.damped_frequency, d.damped_frequency, 1e-9);
-        assert_rel(p.eigenvalue.re, d.eigenvalue.re, 1e-6);
+        assert!((p.eigenvalue - d.eigenvalue).norm() <= 1e-9 * d.eigenvalue.norm());
+        assert!(p.residual < 1e-14 && d.residual < 1e-14);
         assert_eq!(p.whirl, d.whirl);
         assert!(modal::mac(&p.shape, &d.shape) > 1.0 - 1e-9);
     }
-    // Exact support dynamics need the dense solver.
+    assert!(dense.stability.complete && !partial.stability.complete);
+    assert_eq!(partial.solver, EigenSolver::ShiftInvert);
+    // Exact support dynamics (controller states) in the sparse pencil too, and the frozen
+    // coefficients, agree with the dense solver. These modes are heavily damped (ζ ≈ 0.9) and
+    // come in x/y pairs split by 3e-8 only, so their eigenvalues are ill-conditioned: both
+    // solvers have backward errors of 1e-15 … 1e-8, and agree to 1e-7.
     let amb = amb_rotor(Disk::new(10.0, 0.1, 0.2));
-    let err = Modal::new(&amb)
-        .speed(500.0)
-        .solver(EigenSolver::ShiftInvert)
-        .solve();
-    assert!(matches!(err, Err(Error::Numerical { .. })));
-    let frozen = Modal::new(&amb)
-        .speed(500.0)
-        .policy(SupportPolicy::RunningSpeed)
-        .solver(EigenSolver::ShiftInvert)
-        .solve();
-    assert!(frozen.is_ok());
+    for policy in [SupportPolicy::Exact, SupportPolicy::RunningSpeed] {
+        let solve = |solver| {
+            Modal::new(&amb)
+                .speed(500.0)
+                .modes(6)
+                .policy(policy)
+                .solver(solver)
+                .solve()
+                .unwrap()
+        };
+        let (d, p) = (solve(EigenSolver::Dense), solve(EigenSolver::ShiftInvert));
+        assert_eq!(d.modes.len(), p.modes.len());
+        for (d, p) in d.modes.iter().zip(&p.modes) {
+            assert!(
+                (d.eigenvalue - p.eigenvalue).norm() <= 1e-7 * d.eigenvalue.norm(),
+                "{policy:?}: {} vs {} (residuals {:e}, {:e})",
+                d.eigenvalue,
+                p.eigenvalue,
+                d.residual,
+                p.residual
+            );
+            assert!(
+                p.residual < 1e-7,
+                "{policy:?}: residual {:e} {:e} {}",
+                p.residual,
+                d.residual,
+                p.eigenvalue
+            );
+        }
+    }
 }
 
 #[test]

@@ -12,7 +12,9 @@
 //! positive real part beyond [`STABILITY_MARGIN`](super::modal::STABILITY_MARGIN), interpolated
 //! on the largest real part between the last stable and the first unstable speed.
 
-use super::modal::{Modal, ModalSolution, Mode, PreparedModal, SupportPolicy, Whirl, mac};
+use super::modal::{
+    EigenSolver, Modal, ModalSolution, Mode, PreparedModal, SupportPolicy, Whirl, mac,
+};
 use crate::error::{Error, Result, finite};
 use crate::model::{GlobalMatrix, Rotor};
 
@@ -125,6 +127,20 @@ impl<'a> Campbell<'a> {
     /// An extra global damping matrix (e.g. Rayleigh damping).
     pub fn damping(mut self, c: &'a GlobalMatrix) -> Self {
         self.modal = self.modal.damping(c);
+        self
+    }
+
+    /// The eigensolver of every speed (default [`EigenSolver::Auto`]).
+    pub fn solver(mut self, solver: EigenSolver) -> Self {
+        self.modal = self.modal.solver(solver);
+        self
+    }
+
+    /// Pairs with a damping ratio above `zeta` are no branches (default
+    /// [`DEFAULT_MAX_DAMPING_RATIO`](super::modal::DEFAULT_MAX_DAMPING_RATIO); see
+    /// [`Modal::max_damping_ratio`]).
+    pub fn max_damping_ratio(mut self, zeta: f64) -> Self {
+        self.modal = self.modal.max_damping_ratio(zeta);
         self
     }
 

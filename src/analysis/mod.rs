@@ -14,7 +14,8 @@ pub mod undamped;
 pub use campbell::{Branch, Campbell, CampbellDiagram, CriticalSpeed};
 pub use harmonic::HarmonicResponse;
 pub use modal::{
-    EigenSolver, Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, STABILITY_MARGIN,
+    AUTO_DENSE_LIMIT, DEFAULT_MAX_DAMPING_RATIO, DEFAULT_MEMORY_LIMIT, EigenSolver, Modal,
+    ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, RESIDUAL_TOLERANCE, STABILITY_MARGIN,
     Stability, SupportPolicy, Whirl,
 };
 pub use statics::{ConstraintReaction, NodalLoad, StaticSolution, StaticSupportModel, Statics};

@@ -13,9 +13,23 @@
 //! rigid-body zeros, fast controller poles; |Im λ| ≤ [`REAL_ROOT_TOLERANCE`]·|λ|) are listed
 //! separately so that they never pass for low-frequency modes.
 //!
-//! The eigensolver works on the state matrix in scaled states `[W q, q̇, S z]` (`W` a frequency
-//! per DOF, `S` a Parlett–Reinsch balancing of the support states), which keeps the low
-//! eigenvalues of fine meshes accurate.
+//! **Eigensolvers** ([`EigenSolver`]). The dense solver works on the state matrix in scaled
+//! states `[W q, q̇, z]` (`W` a frequency per DOF), balanced over *all* states (Parlett–Reinsch,
+//! as LAPACK's `gebal`), which keeps the low eigenvalues of fine meshes and of badly scaled
+//! models (cond(M) ~ 1e11) accurate; it gives every eigenvalue. The shift-invert solver
+//! (`partial.rs`) gives the eigenvalues nearest zero from sparse factors only, exact support
+//! dynamics included; [`EigenSolver::Auto`], the default, takes the dense solver up to
+//! [`AUTO_DENSE_LIMIT`] states and the shift-invert one above.
+//!
+//! **Trust.** Every eigenpair carries its backward error ([`Mode::residual`]), measured on
+//! Eq. 17 itself from the sparse matrices (not from the scaled or inverted operator the solver
+//! used): `η = ‖Q(λ)φ‖ / ((|λ|²‖M‖ + |λ|‖D‖ + ‖K‖)‖φ‖)`. The stability verdict says whether
+//! it covers every eigenvalue ([`Stability::complete`]) and whether the eigenpair that decides
+//! it has a backward error below [`RESIDUAL_TOLERANCE`] ([`Stability::reliable`]).
+//!
+//! **Heavily damped pairs** (ζ above [`Modal::max_damping_ratio`], default
+//! [`DEFAULT_MAX_DAMPING_RATIO`]) are listed apart ([`ModalSolution::heavily_damped`]): they are
+//! no resonances and do not take the slots of the lowest modes.
 //!
 //! **Whirl.** At node i, the orbit of a mode is `x = Re(X e^{λt})`, `y = Re(Y e^{λt})`; its sense
 //! is the sign of `h_i = Im(X_i conj(Y_i))` (positive: counter-clockwise about +z). A mode is
@@ -26,8 +40,9 @@
 //! **Frequency-dependent supports** (errata E6) follow a [`SupportPolicy`].
 
 use super::axisymmetric::Pairing;
-use super::partial::SparseLateralSystem;
-use super::system::{LateralSystem, SupportEvaluation, SupportTerms, support_terms};
+use super::system::{
+    FreeMatrices, LateralSystem, SupportEvaluation, SupportTerms, dense_memory, support_terms,
+};
 use crate::error::{Error, Result, finite, positive};
 use crate::model::{DOF_PER_NODE, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use faer::Mat;
@@ -42,6 +57,26 @@ pub const REAL_ROOT_TOLERANCE: f64 = 1e-3;
 /// Relative growth rate Re λ / |λ| below which an eigenvalue counts as neutral, not unstable:
 /// the eigensolver's resolution on stiff models is about 1e-7 of |λ|.
 pub const STABILITY_MARGIN: f64 = 1e-6;
+
+/// Backward error ([`Mode::residual`]) above which an eigenpair is not trusted: the stability
+/// verdict is then flagged ([`Stability::reliable`] false). Well-posed models give 1e-13 or
+/// less with either solver.
+pub const RESIDUAL_TOLERANCE: f64 = 1e-8;
+
+/// Default of [`Modal::max_damping_ratio`]: pairs with ζ > 0.99 have no resonance peak
+/// (there is none above ζ = 1/√2) and decay within a sixth of a period; they are listed in
+/// [`ModalSolution::heavily_damped`] instead of [`ModalSolution::modes`].
+pub const DEFAULT_MAX_DAMPING_RATIO: f64 = 0.99;
+
+/// State-space dimension (2 × free lateral DOFs + support states) up to which
+/// [`EigenSolver::Auto`] takes the dense solver. Measured (benches/modal.rs, `crossover`): the
+/// dense solve of all eigenvalues and the shift-invert solve of the 12 lowest modes take the
+/// same time at about this size.
+pub const AUTO_DENSE_LIMIT: usize = 400;
+
+/// Default memory limit of a modal analysis \[bytes\] (4 GiB): a dense solve or an Arnoldi
+/// basis that would need more is refused with [`Error::TooLarge`] before anything is allocated.
+pub const DEFAULT_MEMORY_LIMIT: f64 = 4.0 * 1024.0 * 1024.0 * 1024.0;
 
 /// How frequency-dependent supports are evaluated in a modal analysis (errata E6, E14).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -62,15 +97,31 @@ pub enum SupportPolicy {
 /// Which eigensolver a modal analysis uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum EigenSolver {
-    /// Dense eigendecomposition of the whole (scaled) state matrix: every eigenvalue, any
-    /// support policy. The default; right for models up to a few hundred DOFs.
+    /// [`EigenSolver::Dense`] up to [`AUTO_DENSE_LIMIT`] states (or whenever
+    /// [`Modal::all_modes`] asks for every mode), [`EigenSolver::ShiftInvert`] above. The
+    /// default.
     #[default]
+    Auto,
+    /// Dense eigendecomposition of the whole balanced state matrix: every eigenvalue, so the
+    /// stability verdict is complete. Memory and time grow as the square and the cube of the
+    /// size.
     Dense,
-    /// Krylov–Schur on the shift-inverted operator with a sparse LU of K: only the lowest
-    /// `2 × modes + 8` eigenvalues, for large models. Supports are evaluated at frequencies
-    /// ([`SupportPolicy::RunningSpeed`] or [`SupportPolicy::ModeFrequency`]); the stability
-    /// summary covers the computed eigenvalues only.
+    /// Arnoldi on the shift-inverted operator with sparse factors (any support policy, exact
+    /// support dynamics included): only the eigenvalues nearest zero, at least `2 × modes + 8`
+    /// of them, for large models. The stability verdict covers the computed eigenvalues only
+    /// ([`Stability::complete`] is false).
     ShiftInvert,
+}
+
+impl EigenSolver {
+    /// `"auto"`, `"dense"` or `"shift-invert"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            EigenSolver::Auto => "auto",
+            EigenSolver::Dense => "dense",
+            EigenSolver::ShiftInvert => "shift-invert",
+        }
+    }
 }
 
 /// Whirl direction of a mode relative to the spin.
@@ -113,6 +164,9 @@ pub struct Mode {
     /// Frequency at which the frequency-dependent supports were evaluated for this mode
     /// \[rad/s\] (`None` if no support depends on frequency outside an exact model).
     pub support_frequency: Option<f64>,
+    /// Backward error of the eigenpair on Eq. 17 (module docs) \[-\]: about 1e-15 … 1e-12 for
+    /// an accurate pair; above [`RESIDUAL_TOLERANCE`] the pair is not to be trusted.
+    pub residual: f64,
     /// Complex mode shape in global DOF order (5 per node, constrained DOFs zero), scaled so
     /// that its largest lateral translation is 1 (real).
     pub shape: Vec<Complex64>,
@@ -125,10 +179,22 @@ pub struct Stability {
     pub max_real_part: f64,
     /// True if no eigenvalue grows faster than the numerical resolution:
     /// Re λ ≤ [`STABILITY_MARGIN`]·max(|λ|, 1 s⁻¹) for all. Undamped (neutral) modes and
-    /// rigid-body zeros count as stable; [`Stability::max_real_part`] tells them apart.
+    /// rigid-body zeros count as stable; [`Stability::max_real_part`] tells them apart. Read it
+    /// together with [`Stability::complete`] and [`Stability::reliable`].
     pub stable: bool,
     /// Index into [`ModalSolution::modes`] of the mode with the smallest damping ratio.
     pub least_damped: Option<usize>,
+    /// True if every eigenvalue of the system was computed (dense solver); false if only the
+    /// lowest were (shift-invert solver, or the mode-frequency iteration, which follows the
+    /// reported modes only): an unstable mode above them would not be seen.
+    pub complete: bool,
+    /// Backward error ([`Mode::residual`]) of the eigenpair that decides the verdict, the one
+    /// with the largest Re λ − [`STABILITY_MARGIN`]·max(|λ|, 1).
+    pub residual: f64,
+    /// True if that backward error is at most [`RESIDUAL_TOLERANCE`]. A verdict that is not
+    /// reliable must not be read as stable or unstable: solve again with the other
+    /// [`EigenSolver`], or check the model's scaling.
+    pub reliable: bool,
 }
 
 /// Result of a modal analysis at one speed.
@@ -136,10 +202,16 @@ pub struct Stability {
 pub struct ModalSolution {
     /// Spin speed Ω \[rad/s\].
     pub speed: f64,
-    /// Oscillatory modes, sorted by damped frequency.
+    /// The requested number of lowest oscillatory modes with ζ ≤ [`Modal::max_damping_ratio`],
+    /// sorted by damped frequency.
     pub modes: Vec<Mode>,
+    /// Oscillatory pairs with ζ above [`Modal::max_damping_ratio`] found among the computed
+    /// eigenvalues, sorted by damped frequency.
+    pub heavily_damped: Vec<Mode>,
     /// Real eigenvalues \[1/s\], sorted from the least to the most negative.
     pub overdamped: Vec<f64>,
+    /// The eigensolver that was used ([`EigenSolver::Auto`] resolved).
+    pub solver: EigenSolver,
     /// Stability summary.
     pub stability: Stability,
 }
@@ -157,13 +229,14 @@ pub struct ModalSolution {
 ///     .build()?;
 /// let sol = Modal::new(&rotor).speed(500.0).modes(4).solve()?;
 /// assert_eq!(sol.modes[0].whirl, Whirl::Backward);
-/// assert!(sol.stability.stable);
+/// assert!(sol.stability.stable && sol.stability.complete && sol.stability.reliable);
 /// # Ok::<(), rotordyn::Error>(())
 /// ```
 #[derive(Debug, Clone)]
 pub struct Modal<'a> {
     rotor: &'a Rotor,
     speed: f64,
+    /// Number of modes; `usize::MAX` for all.
     modes: usize,
     policy: SupportPolicy,
     start_frequency: f64,
@@ -171,10 +244,12 @@ pub struct Modal<'a> {
     max_iterations: usize,
     damping: Option<&'a GlobalMatrix>,
     solver: EigenSolver,
+    max_damping_ratio: f64,
+    memory_limit: f64,
 }
 
 impl<'a> Modal<'a> {
-    /// Ω = 0, the 12 lowest modes, [`SupportPolicy::Exact`].
+    /// Ω = 0, the 12 lowest modes, [`SupportPolicy::Exact`], [`EigenSolver::Auto`].
     pub fn new(rotor: &'a Rotor) -> Self {
         Self {
             rotor,
@@ -185,7 +260,9 @@ impl<'a> Modal<'a> {
             tolerance: 1e-8,
             max_iterations: 100,
             damping: None,
-            solver: EigenSolver::Dense,
+            solver: EigenSolver::default(),
+            max_damping_ratio: DEFAULT_MAX_DAMPING_RATIO,
+            memory_limit: DEFAULT_MEMORY_LIMIT,
         }
     }
 
@@ -195,9 +272,23 @@ impl<'a> Modal<'a> {
         self
     }
 
-    /// Number of lowest oscillatory modes to report (`usize::MAX`: all).
+    /// Number of lowest oscillatory modes to report (default 12).
     pub fn modes(mut self, n: usize) -> Self {
         self.modes = n;
+        self
+    }
+
+    /// Report every oscillatory mode: needs the dense solver ([`EigenSolver::Auto`] takes it
+    /// whatever the size, within the memory limit).
+    pub fn all_modes(mut self) -> Self {
+        self.modes = usize::MAX;
+        self
+    }
+
+    /// Pairs with a damping ratio above `zeta` (default [`DEFAULT_MAX_DAMPING_RATIO`]) go to
+    /// [`ModalSolution::heavily_damped`] instead of [`ModalSolution::modes`]; `1` keeps all.
+    pub fn max_damping_ratio(mut self, zeta: f64) -> Self {
+        self.max_damping_ratio = zeta;
         self
     }
 
@@ -228,20 +319,64 @@ impl<'a> Modal<'a> {
         self
     }
 
-    /// The eigensolver (default [`EigenSolver::Dense`]).
+    /// The eigensolver (default [`EigenSolver::Auto`]).
     pub fn solver(mut self, solver: EigenSolver) -> Self {
         self.solver = solver;
         self
     }
 
+    /// Memory the analysis may use \[bytes\] (default [`DEFAULT_MEMORY_LIMIT`]); beyond it the
+    /// solve fails with [`Error::TooLarge`] before allocating.
+    pub fn memory_limit(mut self, bytes: f64) -> Self {
+        self.memory_limit = bytes;
+        self
+    }
+
+    /// Number of internal support states the analysis couples (exact policy).
+    fn support_states(&self) -> usize {
+        if self.policy != SupportPolicy::Exact {
+            return 0;
+        }
+        self.rotor
+            .supports()
+            .iter()
+            .filter_map(|s| s.support.dynamics())
+            .map(|axes| axes.iter().map(|a| a.a.nrows()).sum::<usize>())
+            .sum()
+    }
+
+    /// The solver [`EigenSolver::Auto`] resolves to for this rotor and settings.
+    pub fn resolved_solver(&self) -> EigenSolver {
+        match self.solver {
+            EigenSolver::Auto => {
+                let dim = 2 * self.rotor.free_lateral_dofs().len() + self.support_states();
+                if self.modes == usize::MAX || dim <= AUTO_DENSE_LIMIT {
+                    EigenSolver::Dense
+                } else {
+                    EigenSolver::ShiftInvert
+                }
+            }
+            other => other,
+        }
+    }
+
     /// Prepares the structural matrices once, for solves at many speeds.
     ///
     /// # Errors
-    /// Invalid settings, or a mass matrix that is not positive definite.
+    /// Invalid settings, [`Error::TooLarge`] for a dense solve beyond the memory limit, or a
+    /// mass matrix that is not positive definite.
     pub fn prepare(&self) -> Result<PreparedModal<'a>> {
         finite("modal analysis: speed", self.speed)?;
         positive("modal analysis: start_frequency", self.start_frequency)?;
         positive("modal analysis: tolerance", self.tolerance)?;
+        positive("modal analysis: memory_limit", self.memory_limit)?;
+        if !(self.max_damping_ratio > 0.0 && self.max_damping_ratio <= 1.0) {
+            return Err(Error::InvalidParameter {
+                field: "modal analysis: max_damping_ratio".into(),
+                value: self.max_damping_ratio,
+                reason: "must be in (0, 1]",
+            });
+        }
         if self.modes == 0 || self.max_iterations == 0 {
             return Err(Error::InvalidParameter {
                 field: "modal analysis: modes and max_iterations".into(),
@@ -249,19 +384,31 @@ impl<'a> Modal<'a> {
                 reason: "must be at least 1",
             });
         }
-        let backend = match self.solver {
+        let matrices = FreeMatrices::new(self.rotor, self.damping)?;
+        let solver = self.resolved_solver();
+        let backend = match solver {
             EigenSolver::Dense => {
-                Backend::Dense(Box::new(LateralSystem::new(self.rotor, self.damping)?))
+                let bytes = dense_memory(matrices.n(), self.support_states());
+                if bytes > self.memory_limit {
+                    return Err(Error::TooLarge {
+                        what: "dense modal solver",
+                        size: matrices.n(),
+                        bytes,
+                        limit: self.memory_limit,
+                        hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
+                    });
+                }
+                Backend::Dense(Box::new(LateralSystem::new(matrices, self.memory_limit)?))
             }
-            EigenSolver::ShiftInvert => Backend::ShiftInvert(Box::new(SparseLateralSystem::new(
-                self.rotor,
-                self.damping,
-            )?)),
+            EigenSolver::Auto | EigenSolver::ShiftInvert => {
+                Backend::ShiftInvert(Box::new(matrices))
+            }
         };
         Ok(PreparedModal {
             rotor: self.rotor,
             free: self.rotor.free_lateral_dofs(),
             backend,
+            solver,
             config: self.clone(),
         })
     }
@@ -272,7 +419,8 @@ impl<'a> Modal<'a> {
     /// As [`Modal::prepare`]; support errors at the evaluation frequency (e.g. a magnetic
     /// bearing at ω = 0 under [`SupportPolicy::RunningSpeed`]); [`Error::NotConverged`] if a
     /// mode-frequency iteration does not converge; [`Error::Numerical`] if the eigensolver
-    /// fails.
+    /// fails; [`Error::Singular`] if the shift-invert solver's matrix is singular at both
+    /// shifts.
     pub fn solve(&self) -> Result<ModalSolution> {
         self.prepare()?.solve_at(self.speed)
     }
@@ -284,6 +432,7 @@ pub struct PreparedModal<'a> {
     rotor: &'a Rotor,
     free: DofSelection,
     backend: Backend,
+    solver: EigenSolver,
     config: Modal<'a>,
 }
 
@@ -291,17 +440,40 @@ pub struct PreparedModal<'a> {
 #[derive(Debug)]
 enum Backend {
     Dense(Box<LateralSystem>),
-    ShiftInvert(Box<SparseLateralSystem>),
+    ShiftInvert(Box<FreeMatrices>),
+}
+
+impl Backend {
+    fn matrices(&self) -> &FreeMatrices {
+        match self {
+            Backend::Dense(system) => &system.matrices,
+            Backend::ShiftInvert(matrices) => matrices,
+        }
+    }
 }
 
 /// Raw eigenpairs of one evaluation: eigenvalues and the displacement part of the
-/// eigenvectors (free DOFs, one column per eigenvalue).
+/// eigenvectors (free DOFs, one column per eigenvalue), with the support terms they solve.
 struct Eigenpairs {
     values: Vec<Complex64>,
     vectors: Mat<Complex64>,
+    /// Whether `values` are all eigenvalues of the system.
+    complete: bool,
+}
+
+/// A real eigenvalue and its backward error.
+#[derive(Debug, Clone, Copy)]
+struct RealRoot {
+    value: f64,
+    residual: f64,
 }
 
 impl PreparedModal<'_> {
+    /// The eigensolver in use ([`EigenSolver::Auto`] resolved).
+    pub fn solver(&self) -> EigenSolver {
+        self.solver
+    }
+
     /// Solves at spin `speed` \[rad/s\].
     ///
     /// # Errors
@@ -333,35 +505,53 @@ impl PreparedModal<'_> {
                 }
             }
         };
-        let base = self.eigenpairs(
-            speed,
-            &support_terms(self.rotor, &self.free, evaluate(start))?,
-        )?;
         let any_frequency_dependent = self
             .rotor
             .supports()
             .iter()
             .any(|s| s.support.is_frequency_dependent() && !dynamic(s));
         let base_frequency = any_frequency_dependent.then_some(start);
-        let (mut modes, overdamped) = self.classify(speed, &base, base_frequency);
-        modes.truncate(cfg.modes);
+        let terms = support_terms(self.rotor, &self.free, evaluate(start))?;
+        let (mut modes, mut heavily_damped, roots, complete) =
+            self.modes_of(speed, &terms, base_frequency, cfg.modes)?;
         if iterate {
             modes = modes
                 .iter()
                 .map(|m| self.match_mode_frequency(speed, m, &evaluate))
                 .collect::<Result<Vec<_>>>()?;
+            let (kept, damped): (Vec<Mode>, Vec<Mode>) = modes
+                .into_iter()
+                .partition(|m| m.damping_ratio <= cfg.max_damping_ratio);
+            modes = kept;
+            heavily_damped.extend(damped);
             modes.sort_by(|a, b| a.damped_frequency.total_cmp(&b.damped_frequency));
+            heavily_damped.sort_by(|a, b| a.damped_frequency.total_cmp(&b.damped_frequency));
         }
-        let all: Vec<Complex64> = if iterate {
-            let real = overdamped.iter().map(|&r| Complex64::new(r, 0.0));
-            modes.iter().map(|m| m.eigenvalue).chain(real).collect()
-        } else {
-            base.values.clone()
-        };
-        let max_real_part = all.iter().map(|v| v.re).fold(f64::NEG_INFINITY, f64::max);
-        let stable = all
+        // Every eigenvalue with its residual: both members of each pair, and the real roots.
+        let all = modes
             .iter()
-            .all(|v| v.re <= STABILITY_MARGIN * v.norm().max(1.0));
+            .chain(&heavily_damped)
+            .map(|m| (m.eigenvalue, m.residual))
+            .chain(
+                roots
+                    .iter()
+                    .map(|r| (Complex64::new(r.value, 0.0), r.residual)),
+            );
+        let excess = |v: Complex64| v.re - STABILITY_MARGIN * v.norm().max(1.0);
+        let deciding = all.max_by(|a, b| excess(a.0).total_cmp(&excess(b.0)));
+        let (max_real_part, stable, residual) = match deciding {
+            Some((v, r)) => (
+                modes
+                    .iter()
+                    .chain(&heavily_damped)
+                    .map(|m| m.eigenvalue.re)
+                    .chain(roots.iter().map(|r| r.value))
+                    .fold(f64::NEG_INFINITY, f64::max),
+                excess(v) <= 0.0,
+                r,
+            ),
+            None => (f64::NEG_INFINITY, true, 0.0),
+        };
         let least_damped = modes
             .iter()
             .enumerate()
@@ -370,13 +560,50 @@ impl PreparedModal<'_> {
         Ok(ModalSolution {
             speed,
             modes,
-            overdamped,
+            heavily_damped,
+            overdamped: roots.iter().map(|r| r.value).collect(),
+            solver: self.solver,
             stability: Stability {
                 max_real_part,
                 stable,
                 least_damped,
+                complete: complete && !iterate,
+                residual,
+                reliable: residual <= RESIDUAL_TOLERANCE,
             },
         })
+    }
+
+    /// The `wanted` lowest modes with ζ ≤ the limit, the heavily damped pairs and the real
+    /// roots at one evaluation of the supports, and whether every eigenvalue was computed.
+    /// The shift-invert solver asks for more eigenvalues until enough modes pass the filter.
+    fn modes_of(
+        &self,
+        speed: f64,
+        terms: &SupportTerms,
+        support_frequency: Option<f64>,
+        wanted: usize,
+    ) -> Result<(Vec<Mode>, Vec<Mode>, Vec<RealRoot>, bool)> {
+        let mut count = wanted.saturating_mul(2).saturating_add(8);
+        loop {
+            let pairs = self.eigenpairs(speed, terms, count)?;
+            let (mut modes, roots) = self.classify(speed, terms, &pairs, support_frequency);
+            let (kept, mut damped): (Vec<Mode>, Vec<Mode>) = modes
+                .drain(..)
+                .partition(|m| m.damping_ratio <= self.config.max_damping_ratio);
+            let mut kept = kept;
+            let enough = kept.len() >= wanted || pairs.complete || pairs.values.len() < count;
+            if enough {
+                if kept.len() > wanted {
+                    // Heavily damped pairs above the last reported mode are of no interest.
+                    let last = kept[wanted - 1].damped_frequency;
+                    kept.truncate(wanted);
+                    damped.retain(|m| m.damped_frequency <= last);
+                }
+                return Ok((kept, damped, roots, pairs.complete));
+            }
+            count = count.saturating_mul(2);
+        }
     }
 
     /// Finds the support frequency ω with Im λ(ω) = ω for one mode, following the mode by its
@@ -389,11 +616,10 @@ impl PreparedModal<'_> {
     {
         let cfg = &self.config;
         let follow = |omega: f64, previous: &Mode| -> Result<Mode> {
-            let pairs = self.eigenpairs(
-                speed,
-                &support_terms(self.rotor, &self.free, evaluate(omega))?,
-            )?;
-            let (modes, _) = self.classify(speed, &pairs, Some(omega));
+            let terms = support_terms(self.rotor, &self.free, evaluate(omega))?;
+            let count = cfg.modes.saturating_mul(2).saturating_add(8);
+            let pairs = self.eigenpairs(speed, &terms, count)?;
+            let (modes, _) = self.classify(speed, &terms, &pairs, Some(omega));
             modes
                 .into_iter()
                 .max_by(|a, b| {
@@ -438,34 +664,50 @@ impl PreparedModal<'_> {
         })
     }
 
-    fn eigenpairs(&self, speed: f64, terms: &SupportTerms) -> Result<Eigenpairs> {
+    /// Eigenpairs at one evaluation: all of them (dense), or the `count` nearest zero
+    /// (shift-invert).
+    fn eigenpairs(&self, speed: f64, terms: &SupportTerms, count: usize) -> Result<Eigenpairs> {
         let system = match &self.backend {
             Backend::Dense(system) => system,
-            Backend::ShiftInvert(sparse) => {
-                let count = self.config.modes.saturating_mul(2).saturating_add(8);
-                let (values, vectors) = sparse.lowest(speed, terms, count)?;
-                return Ok(Eigenpairs { values, vectors });
+            Backend::ShiftInvert(matrices) => {
+                let (values, vectors) =
+                    matrices.lowest(speed, terms, count, self.config.memory_limit)?;
+                let complete = values.len() == 2 * matrices.n() + terms.n_states();
+                return Ok(Eigenpairs {
+                    values,
+                    vectors,
+                    complete,
+                });
             }
         };
-        let (a, scale) = system.scaled_state_matrix(speed, terms);
+        let (mut a, w) = system.frequency_scaled_state_matrix(speed, terms);
         let n = self.free.len();
-        // Axisymmetric rotors: the complex problem of half the size (axisymmetric.rs).
-        if let Some((pairing, h)) =
+        // Axisymmetric rotors: the complex problem of half the size (axisymmetric.rs),
+        // balanced in its own coordinates so that the structure survives.
+        if let Some((pairing, mut h)) =
             Pairing::new(&self.free, terms).and_then(|p| p.reduce(&a).map(|h| (p, h)))
         {
+            let d = crate::linalg::balance(&mut h);
             let eig = h.eigen().map_err(|e| Error::Numerical {
                 what: "complex state-space eigenproblem",
                 reason: format!("{e:?}"),
             })?;
             let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-            let (values, mut vectors) = pairing.expand(&values, &eig.U().to_owned(), n);
+            let u = eig.U();
+            let u = Mat::from_fn(u.nrows(), u.ncols(), |i, j| u[(i, j)] * d[i]);
+            let (values, mut vectors) = pairing.expand(&values, &u, n);
             for j in 0..vectors.ncols() {
-                for (i, d) in scale.iter().enumerate().take(n) {
-                    vectors[(i, j)] *= d;
+                for (i, wi) in w.iter().enumerate() {
+                    vectors[(i, j)] /= wi;
                 }
             }
-            return Ok(Eigenpairs { values, vectors });
+            return Ok(Eigenpairs {
+                values,
+                vectors,
+                complete: true,
+            });
         }
+        let d = crate::linalg::balance(&mut a);
         let eig = a.eigen().map_err(|e| Error::Numerical {
             what: "state-space eigenproblem",
             reason: format!("{e:?}"),
@@ -473,31 +715,44 @@ impl PreparedModal<'_> {
         let s = eig.S().column_vector();
         let values: Vec<Complex64> = s.iter().copied().collect();
         let u = eig.U();
-        let vectors = Mat::from_fn(n, values.len(), |i, j| u[(i, j)] * scale[i]);
-        Ok(Eigenpairs { values, vectors })
+        let vectors = Mat::from_fn(n, values.len(), |i, j| u[(i, j)] * d[i] / w[i]);
+        Ok(Eigenpairs {
+            values,
+            vectors,
+            complete: true,
+        })
     }
 
-    /// Splits eigenpairs into oscillatory modes (sorted by damped frequency) and real roots.
+    /// Splits eigenpairs into oscillatory modes (sorted by damped frequency) and real roots,
+    /// each with its backward error.
     fn classify(
         &self,
         speed: f64,
+        terms: &SupportTerms,
         pairs: &Eigenpairs,
         support_frequency: Option<f64>,
-    ) -> (Vec<Mode>, Vec<f64>) {
+    ) -> (Vec<Mode>, Vec<RealRoot>) {
         let rotor = self.rotor;
+        let matrices = self.backend.matrices();
         let mut modes = Vec::new();
-        let mut overdamped = Vec::new();
+        let mut roots = Vec::new();
         for (k, &lambda) in pairs.values.iter().enumerate() {
-            if lambda.im.abs() <= REAL_ROOT_TOLERANCE * lambda.norm().max(f64::MIN_POSITIVE) {
-                overdamped.push(lambda.re);
-                continue;
-            }
-            if lambda.im < 0.0 {
+            let real =
+                lambda.im.abs() <= REAL_ROOT_TOLERANCE * lambda.norm().max(f64::MIN_POSITIVE);
+            if !real && lambda.im < 0.0 {
                 continue;
             }
             let local: Vec<Complex64> = (0..self.free.len())
                 .map(|i| pairs.vectors[(i, k)])
                 .collect();
+            let residual = matrices.residual(speed, terms, lambda, &local);
+            if real {
+                roots.push(RealRoot {
+                    value: lambda.re,
+                    residual,
+                });
+                continue;
+            }
             let shape = normalized_shape(&self.free.expand_vector(&local, rotor.n_dofs()));
             let (re, im) = (lambda.re, lambda.im);
             modes.push(Mode {
@@ -508,12 +763,13 @@ impl PreparedModal<'_> {
                 log_dec: -2.0 * std::f64::consts::PI * re / im,
                 whirl: whirl(&shape, speed),
                 support_frequency,
+                residual,
                 shape,
             });
         }
         modes.sort_by(|a, b| a.damped_frequency.total_cmp(&b.damped_frequency));
-        overdamped.sort_by(|a, b| b.total_cmp(a));
-        (modes, overdamped)
+        roots.sort_by(|a, b| b.value.total_cmp(&a.value));
+        (modes, roots)
     }
 }
 

@@ -1,132 +1,513 @@
-//! The lowest modes of large models: Krylov–Schur on the shift-inverted state operator.
+//! The lowest modes of large models: Arnoldi on a shift-inverted operator, sparse throughout.
 //!
-//! For `ẋ = A x`, `A = [0, I; −M⁻¹K, −M⁻¹D]` (`D = C − ΩG`), the inverse needs only a sparse
-//! LU of `K` (shift σ = 0):
+//! **Damped modes.** Eq. 17 in first order, with the internal states `z` of supports treated
+//! exactly (errata E14), is the pencil `E ẋ = Â x`, `x = [q, q̇, z]`:
 //!
 //! ```text
-//! A⁻¹ [x₁; x₂] = [ −K⁻¹ (M x₂ + D x₁) ;  x₁ ]
+//!     ⎡ I 0 0 ⎤        ⎡ 0         I     0      ⎤
+//! E = ⎢ 0 M 0 ⎥,   Â = ⎢ −K'      −D'    L_a C  ⎥,   K' = K + K_s,   D' = C + C_s − Ω G,
+//!     ⎣ 0 0 I ⎦        ⎣ B L_sᵀ    0     A_z    ⎦
 //! ```
 //!
-//! Its eigenvalues are μ = 1/λ, so the largest, which an Arnoldi iteration finds first, belong
-//! to the eigenvalues λ of smallest magnitude: the low modes. The Arnoldi basis (twice
-//! classical Gram–Schmidt) grows until the `count` largest Ritz values have residuals
-//! `|h_{m+1,m} e_mᵀ y| ≤ 1e-10 |μ|`, doubling its size when they do not (an explicit restart).
-//! Cost per speed: one sparse LU of K plus a few dozen sparse solves and `O(n m²)` of
-//! orthogonalization: linear in the number of DOFs for a rotor's banded matrices. Supports enter
-//! with their coefficients at a frequency; exact support dynamics need the dense solver.
+//! (`L_a`, `L_s` pick the actuator and sensor DOFs of each support axis). The operator
+//! `T = (Â − σE)⁻¹ E` has the eigenvalues μ = 1/(λ − σ): the largest, which an Arnoldi iteration
+//! finds first, belong to the eigenvalues λ nearest the shift σ, the low modes for σ = 0.
+//! Applying T takes one sparse LU, computed once per speed, of the matrix of order `n + n_z`
+//!
+//! ```text
+//! S(σ) = ⎡ K' + σ D' + σ² M    −L_a C   ⎤ ,   S [x_q; x_z] = [−M u_v − (D' + σ M) u_q; u_z],
+//!        ⎣ B L_sᵀ              A_z − σI ⎦     x_v = u_q + σ x_q,
+//! ```
+//!
+//! never an n×n dense matrix. The shift is σ = 0 (then S is the static closed-loop matrix,
+//! nonsingular for a supported rotor; with integral action the integrator rows hold the
+//! sensors) or, if S(0) is singular (a free–free rotor), σ = −10⁻³ ω_s. The operator works on
+//! scaled states `[ω_s q, q̇, Σ z]` whose parts are of one size: ω_s a frequency typical of the
+//! model, Σ the inverse magnitude of each support state's response to the sensor at jω_s.
+//!
+//! **Undamped modes.** `K φ = ω² M φ` (symmetric) with `T = (K − σM)⁻¹ M`, μ = 1/(ω² − σ).
+//!
+//! **Arnoldi.** The basis (twice classical Gram–Schmidt) grows until the `count` largest Ritz
+//! values have residuals `|h_{m+1,m} e_mᵀ y| ≤ 10⁻¹⁰ |μ|`, doubling its size when they do not
+//! (an explicit restart); its memory, `dim × m` reals, is checked against the limit before
+//! each allocation. Cost per speed: one sparse LU plus a few dozen sparse solves and `O(dim m²)`
+//! of orthogonalization: linear in the number of DOFs for a rotor's banded matrices.
 //!
 //! (faer's `matrix_free::eigen::partial_eigen` does the same job but, in faer 0.24, spends most
 //! of its time in a norm over its whole basis at every step: ~10× slower here.)
 
-use super::system::SupportTerms;
+use super::system::{FreeMatrices, SupportTerms, add_product};
 use crate::error::{Error, Result};
-use crate::linalg::SparseLu;
-use crate::model::{DofSelection, GlobalMatrix, Rotor};
+use crate::linalg::{SparseLu, ruiz_equilibrate};
+use crate::model::GlobalMatrix;
+use crate::model::dof::sparse_from_triplets;
 use faer::Mat;
+use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::Triplet;
 use num_complex::Complex64;
+use std::cell::RefCell;
 
-/// The free lateral system in sparse form.
-#[derive(Debug)]
-pub(crate) struct SparseLateralSystem {
-    pub free: DofSelection,
-    m: GlobalMatrix,
-    k: GlobalMatrix,
-    g: GlobalMatrix,
-    c: Option<GlobalMatrix>,
+/// A real linear operator on vectors of length [`Operator::dim`].
+trait Operator {
+    fn dim(&self) -> usize;
+    /// `out = T x`.
+    fn apply(&self, out: &mut [f64], x: &[f64]);
 }
 
-impl SparseLateralSystem {
-    pub fn new(rotor: &Rotor, damping: Option<&GlobalMatrix>) -> Result<Self> {
-        let free = rotor.free_lateral_dofs();
-        Ok(Self {
-            m: free.restrict_matrix(&rotor.mass_matrix()?)?,
-            k: free.restrict_matrix(&rotor.stiffness_matrix()?)?,
-            g: free.restrict_matrix(&rotor.gyroscopic_matrix()?)?,
-            c: damping.map(|c| free.restrict_matrix(c)).transpose()?,
-            free,
-        })
-    }
-
-    /// The `count` eigenvalues of smallest magnitude and the displacement part of their
+impl FreeMatrices {
+    /// The `count` eigenvalues nearest zero of the damped system at spin `speed` (supports as
+    /// `terms`, internal support states included) and the displacement part of their
     /// eigenvectors (free DOFs × count).
+    ///
+    /// # Errors
+    /// A singular shifted matrix at both shifts, [`Error::TooLarge`] if the Arnoldi basis
+    /// would exceed `memory_limit` bytes \[bytes\], an eigensolver failure.
     pub fn lowest(
         &self,
         speed: f64,
         terms: &SupportTerms,
         count: usize,
+        memory_limit: f64,
     ) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
-        if !terms.dynamics.is_empty() {
-            return Err(Error::Numerical {
-                what: "shift-invert modal solver",
-                reason: "exact support dynamics need the dense solver; use \
-                         SupportPolicy::RunningSpeed or ModeFrequency with this solver"
-                    .into(),
-            });
+        let n = self.n();
+        let k = with_entries(&self.k, 1.0, &terms.stiffness, n)?;
+        let mut d = entries(&self.g, -speed);
+        d.extend(triplets(&terms.damping));
+        if let Some(c) = &self.c {
+            d.extend(entries(c, 1.0));
         }
-        let n = self.free.len();
-        let with = |base: &GlobalMatrix, extra: &[(usize, usize, f64)], scale: f64| {
-            let mut t: Vec<Triplet<usize, usize, f64>> = Vec::new();
-            for j in 0..n {
-                for (i, &v) in base.row_idx_of_col(j).zip(base.val_of_col(j)) {
-                    t.push(Triplet::new(i, j, scale * v));
+        let d = sparse_from_triplets(n, &d)?;
+        // The scale ω_s of the displacements is best near the wanted |λ|: a first pass at the
+        // model's typical frequency, a second at the geometric mean of what it found if that
+        // is more than a factor of 10 away.
+        let mut omega = typical_frequency(&k, &self.m);
+        let mut passes = 0;
+        let (lambda, vectors) = loop {
+            let states = StateScaling::new(terms, omega);
+            let op =
+                shifted(|shift| PencilOperator::new(self, terms, &k, &d, &states, omega, shift))?;
+            let (mu, vectors) = arnoldi(&op, count, n, memory_limit)?;
+            let lambda: Vec<Complex64> = mu.iter().map(|m| op.sigma + 1.0 / m).collect();
+            passes += 1;
+            let size = geometric_mean(lambda.iter().map(|l| l.norm()));
+            if passes == 2 || !(size > 0.1 * omega && size < 10.0 * omega) && size > 0.0 {
+                if passes == 2 || !size.is_finite() {
+                    break (lambda, vectors);
+                }
+                omega = size;
+                continue;
+            }
+            break (lambda, vectors);
+        };
+        let mut shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)] / omega);
+        let mut lambda = lambda;
+        // Pairs the Arnoldi basis resolved poorly (far from the shift, or in a cluster) get a
+        // few steps of inverse iteration at their own eigenvalue.
+        for j in 0..lambda.len() {
+            let q: Vec<Complex64> = (0..n).map(|i| shapes[(i, j)]).collect();
+            let before = self.residual(speed, terms, lambda[j], &q);
+            if before <= REFINE_ABOVE {
+                continue;
+            }
+            let gap = lambda
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| i != j)
+                .map(|(_, l)| (l - lambda[j]).norm())
+                .fold(f64::INFINITY, f64::min);
+            if let Some((l, q)) = self.refine(terms, &k, &d, lambda[j], &q) {
+                let after = self.residual(speed, terms, l, &q);
+                if after < before && (l - lambda[j]).norm() < 0.5 * gap {
+                    lambda[j] = l;
+                    for (i, v) in q.into_iter().enumerate() {
+                        shapes[(i, j)] = v;
+                    }
                 }
             }
-            t.extend(extra.iter().map(|&(r, c, v)| Triplet::new(r, c, v)));
-            t
-        };
-        let k = crate::model::dof::sparse_from_triplets(n, &with(&self.k, &terms.stiffness, 1.0))?;
-        let mut d = with(&self.g, &terms.damping, -speed);
-        if let Some(c) = &self.c {
-            d.extend(with(c, &[], 1.0));
         }
-        let d = crate::model::dof::sparse_from_triplets(n, &d)?;
-        let lu = SparseLu::new(
-            &k,
-            "stiffness matrix of the shift-invert modal solver",
-            "the shift-invert solver needs a supported rotor (K nonsingular)",
-        )?;
-        let op = ShiftInvert {
-            lu: &lu,
-            m: &self.m,
-            d: &d,
-            n,
-            omega: typical_frequency(&k, &self.m),
-        };
-        let (values, vectors) = arnoldi(&op, count)?;
-        let lambda: Vec<Complex64> = values.iter().map(|mu| 1.0 / mu).collect();
-        let shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)]);
         Ok((lambda, shapes))
+    }
+
+    /// Inverse iteration on the pencil at the fixed complex shift σ = `lambda`, from the
+    /// eigenvector `[q, λq, z(λ)]` (`z` the support states' response): three solves with
+    /// `S(σ)` of the module docs in complex arithmetic, λ from the last quotient. `None` if
+    /// `S(σ)` cannot be factored (σ is an eigenvalue to working precision).
+    fn refine(
+        &self,
+        terms: &SupportTerms,
+        k: &GlobalMatrix,
+        d: &GlobalMatrix,
+        lambda: Complex64,
+        q: &[Complex64],
+    ) -> Option<(Complex64, Vec<Complex64>)> {
+        let n = self.n();
+        let ns = terms.n_states();
+        let sigma = lambda;
+        let one = Complex64::new(1.0, 0.0);
+        let mut t: Vec<Triplet<usize, usize, Complex64>> = Vec::new();
+        for (a, s) in [(k, one), (d, sigma), (&self.m, sigma * sigma)] {
+            for j in 0..a.ncols() {
+                for (i, &v) in a.row_idx_of_col(j).zip(a.val_of_col(j)) {
+                    t.push(Triplet::new(i, j, s * v));
+                }
+            }
+        }
+        // x = [q, λ q, z], with the support states of the eigenvector.
+        let mut x: Vec<Complex64> = q
+            .iter()
+            .copied()
+            .chain(q.iter().map(|v| v * lambda))
+            .collect();
+        let mut offset = n;
+        for axis in &terms.dynamics {
+            let dy = &axis.dynamics;
+            let ns = axis.n_states();
+            let u = axis.sensor.map_or(Complex64::new(0.0, 0.0), |s| q[s]);
+            let response = axis.state_response(lambda)?;
+            for i in 0..ns {
+                for j in 0..ns {
+                    let shift = if i == j {
+                        sigma
+                    } else {
+                        Complex64::new(0.0, 0.0)
+                    };
+                    t.push(Triplet::new(offset + i, offset + j, dy.a[(i, j)] - shift));
+                }
+                if let Some(sensor) = axis.sensor {
+                    t.push(Triplet::new(
+                        offset + i,
+                        sensor,
+                        Complex64::new(dy.b[i], 0.0),
+                    ));
+                }
+                if let Some(actuator) = axis.actuator {
+                    t.push(Triplet::new(
+                        actuator,
+                        offset + i,
+                        Complex64::new(-dy.c[i], 0.0),
+                    ));
+                }
+                x.push(response[i] * u);
+            }
+            offset += ns;
+        }
+        let s_matrix =
+            faer::sparse::SparseColMat::try_new_from_triplets(n + ns, n + ns, &t).ok()?;
+        let lu = s_matrix.sp_lu().ok()?;
+        let mut mu = Complex64::new(0.0, 0.0);
+        for _ in 0..3 {
+            let (xq, rest) = x.split_at(n);
+            let (xv, xz) = rest.split_at(n);
+            let mut top = vec![Complex64::new(0.0, 0.0); n];
+            add_product(&self.m, xv, &mut top, -one);
+            add_product(d, xq, &mut top, -one);
+            add_product(&self.m, xq, &mut top, -sigma);
+            let mut rhs =
+                faer::Col::<Complex64>::from_fn(n + ns, |i| if i < n { top[i] } else { xz[i - n] });
+            faer::linalg::solvers::Solve::solve_in_place(&lu, rhs.as_mat_mut());
+            let next: Vec<Complex64> = (0..n)
+                .map(|i| rhs[i])
+                .chain((0..n).map(|i| xq[i] + sigma * rhs[i]))
+                .chain((n..n + ns).map(|i| rhs[i]))
+                .collect();
+            let dot: Complex64 = x.iter().zip(&next).map(|(a, b)| a.conj() * b).sum();
+            let norm_x: f64 = x.iter().map(|v| v.norm_sqr()).sum();
+            let norm_next = next.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+            if !(norm_next.is_finite() && norm_next > 0.0) {
+                return None;
+            }
+            mu = dot / norm_x;
+            x = next.into_iter().map(|v| v / norm_next).collect();
+        }
+        let refined = sigma + 1.0 / mu;
+        (refined.re.is_finite() && refined.im.is_finite()).then(|| (refined, x[..n].to_vec()))
+    }
+
+    /// The `count` lowest eigenvalues ω² of `K_sym φ = ω² M φ`, with `k_sym` the symmetric
+    /// stiffness including supports (free DOFs), and their real eigenvectors.
+    ///
+    /// # Errors
+    /// As [`FreeMatrices::lowest`].
+    pub fn lowest_undamped(
+        &self,
+        k_sym: &GlobalMatrix,
+        count: usize,
+        memory_limit: f64,
+    ) -> Result<(Vec<f64>, Mat<f64>)> {
+        let omega = typical_frequency(k_sym, &self.m);
+        let op = shifted(|shift| SymmetricOperator::new(k_sym, &self.m, shift * omega * omega))?;
+        let n = self.n();
+        let (mu, vectors) = arnoldi(&op, count, n, memory_limit)?;
+        let values = mu.iter().map(|m| op.sigma + 1.0 / m.re).collect();
+        // Ritz vectors of a real eigenvalue are real up to a phase: rotate it out.
+        let mut real = Mat::<f64>::zeros(n, vectors.ncols());
+        for j in 0..vectors.ncols() {
+            let pivot = (0..n)
+                .map(|i| vectors[(i, j)])
+                .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+                .unwrap_or(Complex64::new(1.0, 0.0));
+            let phase = if pivot.norm() > 0.0 {
+                pivot.conj() / pivot.norm()
+            } else {
+                Complex64::new(1.0, 0.0)
+            };
+            for i in 0..n {
+                real[(i, j)] = (vectors[(i, j)] * phase).re;
+            }
+        }
+        Ok((values, real))
     }
 }
 
-/// The operator A⁻¹ of the module docs.
-#[derive(Debug)]
-struct ShiftInvert<'s> {
-    lu: &'s SparseLu,
-    m: &'s GlobalMatrix,
-    d: &'s GlobalMatrix,
-    n: usize,
-    /// State scaling ω_s: the operator works on `[ω_s q, q̇]`, whose halves are of one size.
-    omega: f64,
+/// The operator at shift σ = 0, or at the fallback `−10⁻³` (in units of the model's frequency,
+/// which `build` applies) if that is singular.
+fn shifted<O>(build: impl Fn(f64) -> Result<O>) -> Result<O> {
+    match build(0.0) {
+        Err(Error::Singular { .. }) => build(-1e-3),
+        other => other,
+    }
 }
 
-impl ShiftInvert<'_> {
-    fn apply_column(&self, out: &mut [f64], x: &[f64]) {
-        // In scaled states u = [ω_s q, q̇]: A_s⁻¹ u = [−ω_s K⁻¹ (M u₂ + D u₁/ω_s), u₁/ω_s].
+/// `(row, col, s·value)` of a sparse matrix.
+fn entries(a: &GlobalMatrix, s: f64) -> Vec<Triplet<usize, usize, f64>> {
+    let mut t = Vec::with_capacity(a.compute_nnz());
+    for j in 0..a.ncols() {
+        for (i, &v) in a.row_idx_of_col(j).zip(a.val_of_col(j)) {
+            t.push(Triplet::new(i, j, s * v));
+        }
+    }
+    t
+}
+
+fn triplets(extra: &[(usize, usize, f64)]) -> impl Iterator<Item = Triplet<usize, usize, f64>> {
+    extra.iter().map(|&(r, c, v)| Triplet::new(r, c, v))
+}
+
+/// `s A + extra` as a sparse matrix of order `n`.
+fn with_entries(
+    a: &GlobalMatrix,
+    s: f64,
+    extra: &[(usize, usize, f64)],
+    n: usize,
+) -> Result<GlobalMatrix> {
+    let mut t = entries(a, s);
+    t.extend(triplets(extra));
+    sparse_from_triplets(n, &t)
+}
+
+/// The scale Σ of the support states: `σ_j = ω_s / |g_j(jω_s)|` with `g = (jω_s I − A_z)⁻¹ B`
+/// the response of the states to a unit sensor displacement, so that `σ_j z_j` is of the size
+/// of `ω_s q`.
+struct StateScaling {
+    sigma: Vec<f64>,
+}
+
+impl StateScaling {
+    fn new(terms: &SupportTerms, omega: f64) -> Self {
+        let mut sigma = Vec::with_capacity(terms.n_states());
+        let s = Complex64::new(0.0, omega);
+        for axis in &terms.dynamics {
+            let g = axis.state_response(s);
+            for i in 0..axis.n_states() {
+                let magnitude = g.as_ref().map_or(0.0, |g| g[i].norm());
+                sigma.push(if magnitude.is_finite() && magnitude > 0.0 {
+                    omega / magnitude
+                } else {
+                    1.0
+                });
+            }
+        }
+        Self { sigma }
+    }
+}
+
+/// `T = (Â − σE)⁻¹ E` of the module docs, on the scaled states `[ω_s q, q̇, Σ z]`.
+struct PencilOperator<'s> {
+    /// LU of `R S(σ) C`, with the Ruiz scales `R`, `C`.
+    lu: SparseLu,
+    row_scale: Vec<f64>,
+    col_scale: Vec<f64>,
+    m: &'s GlobalMatrix,
+    /// `D' + σ M`.
+    d_shifted: GlobalMatrix,
+    n: usize,
+    n_states: usize,
+    omega: f64,
+    sigma: f64,
+    work: RefCell<Work>,
+}
+
+/// Scratch of one application.
+struct Work {
+    rhs: Vec<f64>,
+    q: Vec<f64>,
+    stack: MemBuffer,
+}
+
+impl<'s> PencilOperator<'s> {
+    /// `shift` in units of `omega`.
+    fn new(
+        matrices: &'s FreeMatrices,
+        terms: &SupportTerms,
+        k: &GlobalMatrix,
+        d: &GlobalMatrix,
+        states: &StateScaling,
+        omega: f64,
+        shift: f64,
+    ) -> Result<Self> {
+        let n = matrices.n();
+        let sigma = shift * omega;
+        let m = &matrices.m;
+        let n_states = terms.n_states();
+        // S(σ): K' + σD' + σ²M, the coupling of the support states, A_z − σI (scaled by Σ).
+        let mut t = entries(k, 1.0);
+        if sigma != 0.0 {
+            t.extend(entries(d, sigma));
+            t.extend(entries(m, sigma * sigma));
+        }
+        let mut offset = n;
+        let mut scale = states.sigma.iter();
+        for axis in &terms.dynamics {
+            let dy = &axis.dynamics;
+            let ns = axis.n_states();
+            let s: Vec<f64> = scale.by_ref().take(ns).copied().collect();
+            for i in 0..ns {
+                for j in 0..ns {
+                    let shift = if i == j { sigma } else { 0.0 };
+                    let v = s[i] * dy.a[(i, j)] / s[j] - shift;
+                    if v != 0.0 {
+                        t.push(Triplet::new(offset + i, offset + j, v));
+                    }
+                }
+                if let Some(sensor) = axis.sensor {
+                    t.push(Triplet::new(offset + i, sensor, s[i] * dy.b[i]));
+                }
+                if let Some(actuator) = axis.actuator {
+                    t.push(Triplet::new(actuator, offset + i, -dy.c[i] / s[i]));
+                }
+            }
+            offset += ns;
+        }
+        let mut s_matrix = sparse_from_triplets(n + n_states, &t)?;
+        // Rows of forces and of controller states, columns of displacements and states: Ruiz
+        // equilibration makes them comparable before the LU judges the conditioning.
+        let (row_scale, col_scale) = ruiz_equilibrate(&mut s_matrix);
+        let lu = SparseLu::new(
+            &s_matrix,
+            "shifted matrix of the shift-invert modal solver",
+            "the rotor is not held by its supports at this shift",
+        )?;
+        let mut d_shifted = entries(d, 1.0);
+        if sigma != 0.0 {
+            d_shifted.extend(entries(m, sigma));
+        }
+        let d_shifted = sparse_from_triplets(n, &d_shifted)?;
+        let par = faer::Par::Seq;
+        let stack = MemBuffer::try_new(lu.solve_scratch(par)).map_err(|e| Error::Numerical {
+            what: "shift-invert modal solver",
+            reason: format!("{e:?}"),
+        })?;
+        Ok(Self {
+            lu,
+            row_scale,
+            col_scale,
+            m,
+            d_shifted,
+            n,
+            n_states,
+            omega,
+            sigma,
+            work: RefCell::new(Work {
+                rhs: vec![0.0; n + n_states],
+                q: vec![0.0; n],
+                stack,
+            }),
+        })
+    }
+}
+
+impl Operator for PencilOperator<'_> {
+    fn dim(&self) -> usize {
+        2 * self.n + self.n_states
+    }
+
+    fn apply(&self, out: &mut [f64], x: &[f64]) {
         let (n, w) = (self.n, self.omega);
-        let (x1, x2) = x.split_at(n);
-        let (y1, y2) = out.split_at_mut(n);
-        y1.fill(0.0);
-        add_mat_vec(self.m, x2, y1, w);
-        add_mat_vec(self.d, x1, y1, 1.0);
-        self.lu.solve_in_place(y1);
-        for v in y1.iter_mut() {
-            *v = -*v;
+        let mut work = self.work.borrow_mut();
+        let Work { rhs, q, stack } = &mut *work;
+        let (xq, rest) = x.split_at(n);
+        let (xv, xz) = rest.split_at(n);
+        for (qi, xi) in q.iter_mut().zip(xq) {
+            *qi = xi / w;
         }
-        for (y, x) in y2.iter_mut().zip(x1) {
-            *y = x / w;
+        let (top, bottom) = rhs.split_at_mut(n);
+        top.fill(0.0);
+        add_mat_vec(self.m, xv, top, -1.0);
+        add_mat_vec(&self.d_shifted, q, top, -1.0);
+        bottom.copy_from_slice(xz);
+        for (r, s) in rhs.iter_mut().zip(&self.row_scale) {
+            *r *= s;
         }
+        self.lu
+            .solve_in_place_with(rhs, faer::Par::Seq, MemStack::new(stack));
+        for (r, s) in rhs.iter_mut().zip(&self.col_scale) {
+            *r *= s;
+        }
+        let (oq, rest) = out.split_at_mut(n);
+        let (ov, oz) = rest.split_at_mut(n);
+        for i in 0..n {
+            oq[i] = w * rhs[i];
+            ov[i] = q[i] + self.sigma * rhs[i];
+        }
+        oz.copy_from_slice(&rhs[n..]);
+    }
+}
+
+/// `T = (K − σM)⁻¹ M` of the undamped problem.
+struct SymmetricOperator<'s> {
+    lu: SparseLu,
+    m: &'s GlobalMatrix,
+    sigma: f64,
+    work: RefCell<MemBuffer>,
+}
+
+impl<'s> SymmetricOperator<'s> {
+    fn new(k: &GlobalMatrix, m: &'s GlobalMatrix, sigma: f64) -> Result<Self> {
+        let n = m.nrows();
+        let mut t = entries(k, 1.0);
+        if sigma != 0.0 {
+            t.extend(entries(m, -sigma));
+        }
+        let lu = SparseLu::new(
+            &sparse_from_triplets(n, &t)?,
+            "shifted stiffness matrix of the undamped modal solver",
+            "check the supports and constraints",
+        )?;
+        let stack =
+            MemBuffer::try_new(lu.solve_scratch(faer::Par::Seq)).map_err(|e| Error::Numerical {
+                what: "undamped modal solver",
+                reason: format!("{e:?}"),
+            })?;
+        Ok(Self {
+            lu,
+            m,
+            sigma,
+            work: RefCell::new(stack),
+        })
+    }
+}
+
+impl Operator for SymmetricOperator<'_> {
+    fn dim(&self) -> usize {
+        self.m.nrows()
+    }
+
+    fn apply(&self, out: &mut [f64], x: &[f64]) {
+        out.fill(0.0);
+        add_mat_vec(self.m, x, out, 1.0);
+        let mut stack = self.work.borrow_mut();
+        self.lu
+            .solve_in_place_with(out, faer::Par::Seq, MemStack::new(&mut stack));
     }
 }
 
@@ -148,6 +529,18 @@ fn typical_frequency(k: &GlobalMatrix, m: &GlobalMatrix) -> f64 {
     if w.is_finite() && w > 0.0 { w } else { 1.0 }
 }
 
+/// Geometric mean of the positive finite values (0 if none).
+fn geometric_mean(values: impl Iterator<Item = f64>) -> f64 {
+    let (sum, count) = values
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .fold((0.0, 0usize), |(s, c), v| (s + v.ln(), c + 1));
+    if count == 0 {
+        0.0
+    } else {
+        (sum / count as f64).exp()
+    }
+}
+
 /// `y += s A x` for a sparse column-major `A`.
 fn add_mat_vec(a: &GlobalMatrix, x: &[f64], y: &mut [f64], s: f64) {
     for (j, &xj) in x.iter().enumerate() {
@@ -159,15 +552,34 @@ fn add_mat_vec(a: &GlobalMatrix, x: &[f64], y: &mut [f64], s: f64) {
     }
 }
 
-/// Residual tolerance of a converged Ritz pair, relative to |μ|.
-const RITZ_TOLERANCE: f64 = 1e-10;
+/// Backward error (on Eq. 17) above which a Ritz pair is refined by inverse iteration.
+const REFINE_ABOVE: f64 = 1e-12;
 
-/// The `count` eigenvalues of largest magnitude of `op` and their eigenvectors.
-fn arnoldi(op: &ShiftInvert<'_>, count: usize) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
-    let dim = 2 * op.n;
+/// Residual tolerance of a converged Ritz pair, relative to |μ|.
+const RITZ_TOLERANCE: f64 = 1e-13;
+
+/// The `count` eigenvalues of largest magnitude of `op` and the first `rows` components of
+/// their eigenvectors.
+fn arnoldi(
+    op: &impl Operator,
+    count: usize,
+    rows: usize,
+    memory_limit: f64,
+) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
+    let dim = op.dim();
     let count = count.min(dim);
     let mut m = (2 * count + 20).min(dim);
     loop {
+        let bytes = 8.0 * dim as f64 * (m + 1) as f64 + 16.0 * rows as f64 * count as f64;
+        if bytes > memory_limit {
+            return Err(Error::TooLarge {
+                what: "shift-invert eigensolver (Arnoldi basis)",
+                size: dim,
+                bytes,
+                limit: memory_limit,
+                hint: "ask for fewer modes",
+            });
+        }
         // Basis V (dim × (m+1)) and Hessenberg H ((m+1) × m), from a start vector with every
         // component present.
         let mut v = vec![vec![0.0; dim]; m + 1];
@@ -180,7 +592,7 @@ fn arnoldi(op: &ShiftInvert<'_>, count: usize) -> Result<(Vec<Complex64>, Mat<Co
         for j in 0..m {
             let (done, rest) = v.split_at_mut(j + 1);
             let w = &mut rest[0];
-            op.apply_column(w, &done[j]);
+            op.apply(w, &done[j]);
             for _ in 0..2 {
                 for (i, vi) in done.iter().enumerate() {
                     let c: f64 = vi.iter().zip(w.iter()).map(|(a, b)| a * b).sum();
@@ -192,6 +604,12 @@ fn arnoldi(op: &ShiftInvert<'_>, count: usize) -> Result<(Vec<Complex64>, Mat<Co
             }
             let norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
             h[(j + 1, j)] = norm;
+            if !norm.is_finite() {
+                return Err(Error::Numerical {
+                    what: "shift-invert eigensolver",
+                    reason: "the operator produced a non-finite vector".into(),
+                });
+            }
             if norm <= f64::EPSILON * h[(j, j)].abs().max(1.0) {
                 size = j + 1; // an invariant subspace: the Ritz values are exact
                 break;
@@ -215,7 +633,7 @@ fn arnoldi(op: &ShiftInvert<'_>, count: usize) -> Result<(Vec<Complex64>, Mat<Co
             .all(|&k| beta * y[(size - 1, k)].norm() <= RITZ_TOLERANCE * s[k].norm());
         if converged || m == dim {
             let values: Vec<Complex64> = order.iter().map(|&k| s[k]).collect();
-            let vectors = Mat::from_fn(dim, order.len(), |i, c| {
+            let vectors = Mat::from_fn(rows.min(dim), order.len(), |i, c| {
                 (0..size)
                     .map(|l| y[(l, order[c])] * v[l][i])
                     .sum::<Complex64>()

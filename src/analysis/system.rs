@@ -7,14 +7,17 @@
 //! ```
 //!
 //! with structural `M`, `K`, `G`, an optional extra damping `C` (e.g. Rayleigh), and the support
-//! matrices `K_s`, `C_s` evaluated at the frequency each support is given. The structural
-//! products `M⁻¹K`, `M⁻¹G`, `M⁻¹C` are formed once; supports touch few DOFs, so their
-//! contribution is added column by column at each evaluation.
+//! matrices `K_s`, `C_s` evaluated at the frequency each support is given. [`FreeMatrices`]
+//! holds the sparse structural matrices (and measures the backward error of an eigenpair);
+//! the dense solver's [`LateralSystem`] forms the products `M⁻¹K`, `M⁻¹G`, `M⁻¹C` once;
+//! supports touch few DOFs, so their contribution is added column by column at each
+//! evaluation.
 
 use crate::error::{Error, Result};
 use crate::model::{Dof, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use faer::linalg::solvers::DenseSolveCore;
 use faer::{Mat, Side};
+use num_complex::Complex64;
 
 /// How one support enters an evaluation of the system.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,20 +26,6 @@ pub(crate) enum SupportEvaluation {
     At(f64),
     /// Exact internal dynamics coupled as extra states (requires [`crate::Support::dynamics`]).
     Dynamic,
-}
-
-/// The dense free lateral system with the structural products precomputed.
-#[derive(Debug)]
-pub(crate) struct LateralSystem {
-    pub free: DofSelection,
-    /// M⁻¹.
-    pub minv: Mat<f64>,
-    /// M⁻¹ K (structural).
-    pub minv_k: Mat<f64>,
-    /// M⁻¹ G.
-    pub minv_g: Mat<f64>,
-    /// M⁻¹ C (extra damping; zero without).
-    pub minv_c: Mat<f64>,
 }
 
 /// The support part of one evaluation: stiffness and damping entries on the free DOFs, and the
@@ -66,6 +55,33 @@ impl DynamicAxis {
     pub fn n_states(&self) -> usize {
         self.dynamics.a.nrows()
     }
+
+    /// The response `(s I − A)⁻¹ B` of the internal states to a unit sensor displacement at
+    /// the complex frequency `s`; `None` at a pole.
+    pub fn state_response(&self, s: Complex64) -> Option<nalgebra::DVector<Complex64>> {
+        let d = &self.dynamics;
+        let ns = self.n_states();
+        let m = nalgebra::DMatrix::from_fn(ns, ns, |i, j| {
+            let diagonal = if i == j { s } else { Complex64::new(0.0, 0.0) };
+            diagonal - d.a[(i, j)]
+        });
+        let rhs = nalgebra::DVector::from_fn(ns, |i, _| Complex64::new(d.b[i], 0.0));
+        m.lu().solve(&rhs)
+    }
+
+    /// The transfer `C (s I − A)⁻¹ B` of the internal states from the sensor displacement to
+    /// the actuator force at the complex frequency `s` (feedthrough excluded); infinite at a
+    /// pole.
+    pub fn transfer(&self, s: Complex64) -> Complex64 {
+        match self.state_response(s) {
+            Some(x) => x
+                .iter()
+                .zip(self.dynamics.c.iter())
+                .map(|(x, c)| x * c)
+                .sum(),
+            None => Complex64::new(f64::INFINITY, 0.0),
+        }
+    }
 }
 
 impl SupportTerms {
@@ -75,8 +91,26 @@ impl SupportTerms {
     }
 }
 
-impl LateralSystem {
-    /// Prepares the system; `damping` is an optional extra global damping matrix.
+/// The structural matrices of Eq. 17 on the free lateral DOFs, sparse: the common input of the
+/// dense and the shift-invert eigensolvers, and of the eigen-residual check.
+#[derive(Debug)]
+pub(crate) struct FreeMatrices {
+    pub free: DofSelection,
+    pub m: GlobalMatrix,
+    pub k: GlobalMatrix,
+    pub g: GlobalMatrix,
+    /// Extra damping (e.g. Rayleigh), if any.
+    pub c: Option<GlobalMatrix>,
+    /// Frobenius norms ‖M‖, ‖K‖, ‖G‖, ‖C‖ (for the backward errors).
+    norms: [f64; 4],
+}
+
+impl FreeMatrices {
+    /// The matrices of `rotor` restricted to its free lateral DOFs; `damping` is an optional
+    /// extra global damping matrix.
+    ///
+    /// # Errors
+    /// Every lateral DOF constrained, a damping matrix of the wrong size, allocation failure.
     pub fn new(rotor: &Rotor, damping: Option<&GlobalMatrix>) -> Result<Self> {
         let free = rotor.free_lateral_dofs();
         if free.is_empty() {
@@ -85,25 +119,171 @@ impl LateralSystem {
                 reason: "every lateral DOF is constrained".into(),
             });
         }
-        let dense =
-            |a: &GlobalMatrix| -> Result<Mat<f64>> { Ok(free.restrict_matrix(a)?.to_dense()) };
-        let m = dense(&rotor.mass_matrix()?)?;
+        if let Some(c) = damping {
+            rotor.check_global_matrix("damping matrix", c)?;
+        }
+        let m = free.restrict_matrix(&rotor.mass_matrix()?)?;
+        let k = free.restrict_matrix(&rotor.stiffness_matrix()?)?;
+        let g = free.restrict_matrix(&rotor.gyroscopic_matrix()?)?;
+        let c = damping.map(|c| free.restrict_matrix(c)).transpose()?;
+        let norms = [
+            frobenius(&m),
+            frobenius(&k),
+            frobenius(&g),
+            c.as_ref().map_or(0.0, frobenius),
+        ];
+        Ok(Self {
+            free,
+            m,
+            k,
+            g,
+            c,
+            norms,
+        })
+    }
+
+    /// Number of free lateral DOFs.
+    pub fn n(&self) -> usize {
+        self.free.len()
+    }
+
+    /// The backward error of an eigenpair (λ, φ) (φ on the free DOFs) of the system at spin
+    /// `speed` with the support terms `terms`, in the norm-wise sense of Tisseur (2000):
+    ///
+    /// ```text
+    /// η(λ, φ) = ‖Q(λ) φ‖ / ((|λ|² ‖M‖ + |λ| ‖D‖ + ‖K‖ + Σ |z_a(λ)|) ‖φ‖),
+    /// Q(λ) = λ² M + λ D + K − Σ_a l_a z_a(λ) s_aᵀ,    D = C + C_s − Ω G,   K = K + K_s,
+    /// ```
+    ///
+    /// with the Frobenius norm (triangle-inequality bounds for the sums), and for each support
+    /// axis with internal dynamics its transfer z_a(λ) = C (λ I − A)⁻¹ B from the sensor
+    /// displacement to the actuator force (its feedthrough is part of `K_s`). Computed in the
+    /// physical coordinates from the sparse matrices, never from M⁻¹: it measures how well a
+    /// computed pair satisfies Eq. 17 itself, whatever scaling the eigensolver used. A pair with
+    /// φ = 0 (a support state that the rotor does not see) has η = 0.
+    pub fn residual(
+        &self,
+        speed: f64,
+        terms: &SupportTerms,
+        lambda: Complex64,
+        phi: &[Complex64],
+    ) -> f64 {
+        let n = self.n();
+        let zero = Complex64::new(0.0, 0.0);
+        let mut r = vec![zero; n];
+        let l2 = lambda * lambda;
+        add_product(&self.m, phi, &mut r, l2);
+        add_product(&self.k, phi, &mut r, Complex64::new(1.0, 0.0));
+        add_product(&self.g, phi, &mut r, -lambda * speed);
+        if let Some(c) = &self.c {
+            add_product(c, phi, &mut r, lambda);
+        }
+        let (mut k_s, mut c_s) = (0.0_f64, 0.0_f64);
+        for &(i, j, v) in &terms.stiffness {
+            r[i] += phi[j] * v;
+            k_s += v * v;
+        }
+        for &(i, j, v) in &terms.damping {
+            r[i] += phi[j] * lambda * v;
+            c_s += v * v;
+        }
+        let mut transfers = 0.0;
+        for axis in &terms.dynamics {
+            if let (Some(a), Some(s)) = (axis.actuator, axis.sensor) {
+                let z = axis.transfer(lambda);
+                r[a] -= z * phi[s];
+                transfers += z.norm();
+            }
+        }
+        let [m, k, g, c] = self.norms;
+        let norm_phi = phi.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        if norm_phi == 0.0 {
+            return 0.0;
+        }
+        let scale = lambda.norm_sqr() * m
+            + lambda.norm() * (c + c_s.sqrt() + speed.abs() * g)
+            + k
+            + k_s.sqrt()
+            + transfers;
+        let norm_r = r.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        norm_r / (scale * norm_phi)
+    }
+}
+
+/// `y += s A x` for a sparse real `A` and complex `x`, `y`.
+pub(crate) fn add_product(a: &GlobalMatrix, x: &[Complex64], y: &mut [Complex64], s: Complex64) {
+    for (j, &xj) in x.iter().enumerate() {
+        let sx = s * xj;
+        for (i, &v) in a.row_idx_of_col(j).zip(a.val_of_col(j)) {
+            y[i] += sx * v;
+        }
+    }
+}
+
+/// Frobenius norm of a sparse matrix.
+fn frobenius(a: &GlobalMatrix) -> f64 {
+    (0..a.ncols())
+        .flat_map(|j| a.val_of_col(j).iter())
+        .map(|v| v * v)
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Bytes the dense solver needs for `n` free DOFs and `states` support states: four n×n
+/// products, the real state matrix, its complex eigenvectors and faer's workspace (about three
+/// more real matrices of the state size).
+pub(crate) fn dense_memory(n: usize, states: usize) -> f64 {
+    let dim = (2 * n + states) as f64;
+    let n = n as f64;
+    8.0 * (4.0 * n * n + 4.0 * dim * dim) + 16.0 * dim * dim
+}
+
+/// The dense free lateral system with the structural products precomputed.
+#[derive(Debug)]
+pub(crate) struct LateralSystem {
+    pub matrices: FreeMatrices,
+    /// M⁻¹.
+    pub minv: Mat<f64>,
+    /// M⁻¹ K (structural).
+    pub minv_k: Mat<f64>,
+    /// M⁻¹ G.
+    pub minv_g: Mat<f64>,
+    /// M⁻¹ C (extra damping; zero without).
+    pub minv_c: Mat<f64>,
+}
+
+impl LateralSystem {
+    /// Prepares the dense products of `matrices`.
+    ///
+    /// # Errors
+    /// [`Error::TooLarge`] if the dense solver would need more than `memory_limit` bytes, or
+    /// a mass matrix that is not positive definite.
+    pub fn new(matrices: FreeMatrices, memory_limit: f64) -> Result<Self> {
+        let n = matrices.n();
+        let bytes = dense_memory(n, 0);
+        if bytes > memory_limit {
+            return Err(Error::TooLarge {
+                what: "dense eigensolver",
+                size: n,
+                bytes,
+                limit: memory_limit,
+                hint: "use EigenSolver::Auto or EigenSolver::ShiftInvert for the lowest modes",
+            });
+        }
+        let m = matrices.m.to_dense();
         let llt = m.llt(Side::Lower).map_err(|_| Error::Numerical {
             what: "mass matrix",
             reason: "not positive definite on the free lateral DOFs".into(),
         })?;
         let minv = llt.inverse();
-        let minv_k = &minv * dense(&rotor.stiffness_matrix()?)?;
-        let minv_g = &minv * dense(&rotor.gyroscopic_matrix()?)?;
-        let minv_c = match damping {
-            Some(c) => {
-                rotor.check_global_matrix("damping matrix", c)?;
-                &minv * dense(c)?
-            }
-            None => Mat::zeros(free.len(), free.len()),
+        let minv_k = &minv * matrices.k.to_dense();
+        let minv_g = &minv * matrices.g.to_dense();
+        let minv_c = match &matrices.c {
+            Some(c) => &minv * c.to_dense(),
+            None => Mat::zeros(n, n),
         };
         Ok(Self {
-            free,
+            matrices,
             minv,
             minv_k,
             minv_g,
@@ -113,7 +293,7 @@ impl LateralSystem {
 
     /// Number of free lateral DOFs.
     pub fn n(&self) -> usize {
-        self.free.len()
+        self.matrices.n()
     }
 
     /// The first-order state matrix of Eq. 17 at spin `speed` with the given support terms,
@@ -125,7 +305,8 @@ impl LateralSystem {
     /// ⎣ B_z L_sᵀ         0               A_z      ⎦
     /// ```
     ///
-    /// For the eigensolver, [`LateralSystem::scaled_state_matrix`] is better conditioned.
+    /// For the eigensolver, [`LateralSystem::frequency_scaled_state_matrix`] is better
+    /// conditioned.
     pub fn state_matrix(&self, speed: f64, terms: &SupportTerms) -> Mat<f64> {
         let n = self.n();
         let dim = 2 * n + terms.n_states();
@@ -173,14 +354,18 @@ impl LateralSystem {
         a
     }
 
-    /// The state matrix in scaled states `[W q, q̇, S z]`, returned with the scale `d` of each
-    /// state (an eigenvector `y` of the scaled matrix is `x = d ∘ y` in `[q, q̇, z]`).
+    /// The state matrix in the scaled states `[W q, q̇, z]`, returned with the scale `w` of
+    /// the displacement states (an eigenvector `y` of the scaled matrix has `q_i = y_i / w_i`).
     ///
     /// `W = diag(w_i)`, `w_i = √|(M⁻¹K)_ii|` (a frequency per DOF), turns the undamped block
     /// `[0, I; −M⁻¹K, 0]` into `[0, W; −M⁻¹K W⁻¹, 0]`, whose entries are frequencies rather
-    /// than their squares: the eigenvalues of a fine mesh keep their accuracy. The support
-    /// states `z` are then balanced (Parlett–Reinsch) against the rest.
-    pub fn scaled_state_matrix(&self, speed: f64, terms: &SupportTerms) -> (Mat<f64>, Vec<f64>) {
+    /// than their squares. The eigensolver balances the result over all states
+    /// ([`crate::linalg::balance`]) before it factors it.
+    pub fn frequency_scaled_state_matrix(
+        &self,
+        speed: f64,
+        terms: &SupportTerms,
+    ) -> (Mat<f64>, Vec<f64>) {
         let n = self.n();
         let mut a = self.state_matrix(speed, terms);
         let dim = a.nrows();
@@ -190,7 +375,7 @@ impl LateralSystem {
                 if v.is_finite() && v > 0.0 { v } else { 1.0 }
             })
             .collect();
-        // D⁻¹ A D with D = diag(1/w, 1, 1): row i of the q block times w_i, column j over w_j.
+        // W A W⁻¹ on the q block: row i of the q block times w_i, column j over w_j.
         for j in 0..dim {
             for (i, wi) in w.iter().enumerate() {
                 a[(i, j)] *= wi;
@@ -201,12 +386,7 @@ impl LateralSystem {
                 a[(i, j)] /= wj;
             }
         }
-        let balanced = crate::linalg::balance(&mut a, 2 * n);
-        let mut d = balanced;
-        for (di, wi) in d.iter_mut().zip(&w) {
-            *di /= wi;
-        }
-        (a, d)
+        (a, w)
     }
 }
 

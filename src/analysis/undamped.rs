@@ -1,16 +1,19 @@
 //! Undamped, non-rotating modal analysis: `K φ = ω² M φ` on the free lateral DOFs.
 //!
-//! The symmetric problem is reduced with the Cholesky factor `M = L Lᵀ` to the standard
-//! symmetric eigenproblem `L⁻¹ K L⁻ᵀ v = ω² v`, `φ = L⁻ᵀ v`, so that the mode shapes come out
-//! mass-normalized (`φᵀ M φ = 1`). Supports enter with their stiffness at a chosen frequency;
+//! Small models take the dense solver: the symmetric problem is reduced with the Cholesky factor
+//! `M = L Lᵀ` to the standard symmetric eigenproblem `L⁻¹ K L⁻ᵀ v = ω² v`, `φ = L⁻ᵀ v`; large
+//! ones the shift-invert Arnoldi iteration on `(K − σM)⁻¹ M` with sparse factors (see
+//! [`EigenSolver`](crate::EigenSolver)). Mode shapes are mass-normalized (`φᵀ M φ = 1`). Supports enter with their stiffness at a chosen frequency;
 //! only the symmetric part of K is used (the skew part of cross-coupled or non-collocated
 //! supports is circulatory: it does no work over a cycle of a real mode; use
 //! [`Modal`](crate::Modal) for its effect). These frequencies feed the Rayleigh damping of
 //! Section 2.4.
 
-use crate::error::{Error, Result, non_negative};
-use crate::model::Rotor;
+use super::modal::{AUTO_DENSE_LIMIT, DEFAULT_MEMORY_LIMIT, EigenSolver};
+use super::system::FreeMatrices;
+use crate::error::{Error, Result, non_negative, positive};
 use crate::model::dof::sparse_from_triplets;
+use crate::model::{DofSelection, GlobalMatrix, Rotor};
 use faer::sparse::Triplet;
 use faer::{Mat, Side};
 
@@ -45,36 +48,133 @@ pub struct UndampedMode {
 pub struct UndampedModal<'a> {
     rotor: &'a Rotor,
     support_frequency: f64,
+    /// Number of modes; `usize::MAX` for all.
+    modes: usize,
+    solver: EigenSolver,
+    memory_limit: f64,
 }
 
 impl<'a> UndampedModal<'a> {
-    /// Supports evaluated at ω = 0.
+    /// Supports evaluated at ω = 0, the 12 lowest modes, [`EigenSolver::Auto`].
     pub fn new(rotor: &'a Rotor) -> Self {
         Self {
             rotor,
             support_frequency: 0.0,
+            modes: 12,
+            solver: EigenSolver::Auto,
+            memory_limit: DEFAULT_MEMORY_LIMIT,
         }
     }
 
     /// Frequency \[rad/s\] at which the support stiffnesses are evaluated (a magnetic bearing
-    /// needs ω > 0, e.g. the running speed, as in the paper).
+    /// with integral action needs ω > 0, e.g. the running speed, as in the paper).
     pub fn support_frequency(mut self, omega: f64) -> Self {
         self.support_frequency = omega;
         self
     }
 
-    /// All modes, sorted by ω².
+    /// Number of lowest modes to return (default 12).
+    pub fn modes(mut self, n: usize) -> Self {
+        self.modes = n;
+        self
+    }
+
+    /// Return every mode (the dense solver, within the memory limit).
+    pub fn all_modes(mut self) -> Self {
+        self.modes = usize::MAX;
+        self
+    }
+
+    /// The eigensolver (default [`EigenSolver::Auto`]: dense up to [`AUTO_DENSE_LIMIT`] free
+    /// DOFs or for all modes, shift-invert above).
+    pub fn solver(mut self, solver: EigenSolver) -> Self {
+        self.solver = solver;
+        self
+    }
+
+    /// Memory the analysis may use \[bytes\] (default [`DEFAULT_MEMORY_LIMIT`]).
+    pub fn memory_limit(mut self, bytes: f64) -> Self {
+        self.memory_limit = bytes;
+        self
+    }
+
+    /// The lowest modes, sorted by ω².
     ///
     /// # Errors
     /// A support error at the chosen frequency, a mass matrix that is not positive definite,
-    /// or an eigensolver failure.
+    /// [`Error::TooLarge`] beyond the memory limit, or an eigensolver failure.
     pub fn solve(&self) -> Result<Vec<UndampedMode>> {
         let rotor = self.rotor;
         non_negative(
             "undamped modal analysis: support_frequency",
             self.support_frequency,
         )?;
-        let free = rotor.free_lateral_dofs();
+        positive("undamped modal analysis: memory_limit", self.memory_limit)?;
+        if self.modes == 0 {
+            return Err(Error::InvalidParameter {
+                field: "undamped modal analysis: modes".into(),
+                value: 0.0,
+                reason: "must be at least 1",
+            });
+        }
+        let matrices = FreeMatrices::new(rotor, None)?;
+        let k = self.symmetric_stiffness(&matrices.free)?;
+        let n = matrices.n();
+        let dense = match self.solver {
+            EigenSolver::Auto => self.modes == usize::MAX || n <= AUTO_DENSE_LIMIT,
+            EigenSolver::Dense => true,
+            EigenSolver::ShiftInvert => false,
+        };
+        let (values, vectors) = if dense {
+            let bytes = 8.0 * 6.0 * (n as f64).powi(2) + 16.0 * (n as f64).powi(2);
+            if bytes > self.memory_limit {
+                return Err(Error::TooLarge {
+                    what: "dense undamped modal solver",
+                    size: n,
+                    bytes,
+                    limit: self.memory_limit,
+                    hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
+                });
+            }
+            dense_modes(&k, &matrices.m)?
+        } else {
+            matrices.lowest_undamped(&k, self.modes.min(n), self.memory_limit)?
+        };
+        let mut order: Vec<usize> = (0..values.len()).collect();
+        order.sort_by(|&x, &y| values[x].total_cmp(&values[y]));
+        order.truncate(self.modes);
+        Ok(order
+            .into_iter()
+            .map(|j| {
+                let w2 = values[j];
+                let v: Vec<f64> = (0..n).map(|i| vectors[(i, j)]).collect();
+                // φ / √(φᵀ M φ), so that φᵀ M φ = 1.
+                let mut mv = vec![0.0; n];
+                for (c, &vc) in v.iter().enumerate() {
+                    for (r, &m) in matrices.m.row_idx_of_col(c).zip(matrices.m.val_of_col(c)) {
+                        mv[r] += m * vc;
+                    }
+                }
+                let norm = v
+                    .iter()
+                    .zip(&mv)
+                    .map(|(a, b)| a * b)
+                    .sum::<f64>()
+                    .sqrt()
+                    .max(f64::MIN_POSITIVE);
+                let local: Vec<f64> = v.iter().map(|x| x / norm).collect();
+                UndampedMode {
+                    omega_squared: w2,
+                    natural_frequency: w2.signum() * w2.abs().sqrt(),
+                    shape: matrices.free.expand_vector(&local, rotor.n_dofs()),
+                }
+            })
+            .collect())
+    }
+
+    /// The symmetric part of K + K_s(ω) on the free lateral DOFs.
+    fn symmetric_stiffness(&self, free: &DofSelection) -> Result<GlobalMatrix> {
+        let rotor = self.rotor;
         let mut triplets = Vec::new();
         let k = rotor.stiffness_matrix()?;
         for j in 0..k.ncols() {
@@ -90,62 +190,49 @@ impl<'a> UndampedModal<'a> {
                 triplets.push(Triplet::new(col, r, 0.5 * v));
             }
         }
-        let k = free
-            .restrict_matrix(&sparse_from_triplets(rotor.n_dofs(), &triplets)?)?
-            .to_dense();
-        let m = free.restrict_matrix(&rotor.mass_matrix()?)?.to_dense();
-        // Jacobi scaling S = diag(M_ii^{-1/2}) first: translations and rotations differ by
-        // orders of magnitude, and the reduction below would lose the low frequencies.
-        let n = m.nrows();
-        let scale: Vec<f64> = (0..n)
-            .map(|i| 1.0 / m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE))
-            .collect();
-        let m = Mat::from_fn(n, n, |i, j| scale[i] * m[(i, j)] * scale[j]);
-        let k = Mat::from_fn(n, n, |i, j| scale[i] * k[(i, j)] * scale[j]);
-        let llt = m.llt(Side::Lower).map_err(|_| Error::Numerical {
-            what: "mass matrix",
-            reason: "not positive definite on the free lateral DOFs".into(),
-        })?;
-        // A = L⁻¹ K L⁻ᵀ, symmetric.
-        let mut l_inv = Mat::<f64>::zeros(n, n);
-        faer::linalg::triangular_inverse::invert_lower_triangular(
-            l_inv.as_mut(),
-            llt.L(),
-            faer::Par::Seq,
-        );
-        let a = &l_inv * &k * l_inv.transpose();
-        let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
-        // The general eigensolver, not `self_adjoint_eigen`: faer 0.24's symmetric solver loses
-        // accuracy (~1e-11 ‖A‖) on the exactly degenerate x/y pairs of isotropic rotors.
-        let eig = a.eigen().map_err(|e| Error::Numerical {
-            what: "undamped eigenproblem",
-            reason: format!("{e:?}"),
-        })?;
-        let s = eig.S().column_vector();
-        let u = eig.U();
-        let mut order: Vec<usize> = (0..n).collect();
-        order.sort_by(|&x, &y| s[x].re.total_cmp(&s[y].re));
-        Ok(order
-            .into_iter()
-            .map(|j| {
-                let w2 = s[j].re;
-                let v: Vec<f64> = (0..n).map(|i| u[(i, j)].re).collect();
-                let norm = v
-                    .iter()
-                    .map(|x| x * x)
-                    .sum::<f64>()
-                    .sqrt()
-                    .max(f64::MIN_POSITIVE);
-                // φ = S L⁻ᵀ v / ‖v‖, so that φᵀ M φ = 1.
-                let local: Vec<f64> = (0..n)
-                    .map(|i| scale[i] * (i..n).map(|r| l_inv[(r, i)] * v[r]).sum::<f64>() / norm)
-                    .collect();
-                UndampedMode {
-                    omega_squared: w2,
-                    natural_frequency: w2.signum() * w2.abs().sqrt(),
-                    shape: free.expand_vector(&local, rotor.n_dofs()),
-                }
-            })
-            .collect())
+        free.restrict_matrix(&sparse_from_triplets(rotor.n_dofs(), &triplets)?)
     }
+}
+
+/// Every eigenpair (ω², φ) of `K φ = ω² M φ`, dense.
+///
+/// The problem is reduced with the Cholesky factor `M = L Lᵀ` to the standard symmetric
+/// eigenproblem `L⁻¹ K L⁻ᵀ v = ω² v`, `φ = L⁻ᵀ v`, after a Jacobi scaling
+/// `S = diag(M_ii^{-1/2})` (translations and rotations differ by orders of magnitude, and the
+/// reduction would otherwise lose the low frequencies).
+fn dense_modes(k: &GlobalMatrix, m: &GlobalMatrix) -> Result<(Vec<f64>, Mat<f64>)> {
+    let (k, m) = (k.to_dense(), m.to_dense());
+    let n = m.nrows();
+    let scale: Vec<f64> = (0..n)
+        .map(|i| 1.0 / m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE))
+        .collect();
+    let m = Mat::from_fn(n, n, |i, j| scale[i] * m[(i, j)] * scale[j]);
+    let k = Mat::from_fn(n, n, |i, j| scale[i] * k[(i, j)] * scale[j]);
+    let llt = m.llt(Side::Lower).map_err(|_| Error::Numerical {
+        what: "mass matrix",
+        reason: "not positive definite on the free lateral DOFs".into(),
+    })?;
+    // A = L⁻¹ K L⁻ᵀ, symmetric.
+    let mut l_inv = Mat::<f64>::zeros(n, n);
+    faer::linalg::triangular_inverse::invert_lower_triangular(
+        l_inv.as_mut(),
+        llt.L(),
+        faer::Par::Seq,
+    );
+    let a = &l_inv * &k * l_inv.transpose();
+    let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+    // The general eigensolver, not `self_adjoint_eigen`: faer 0.24's symmetric solver loses
+    // accuracy (~1e-11 ‖A‖) on the exactly degenerate x/y pairs of isotropic rotors.
+    let eig = a.eigen().map_err(|e| Error::Numerical {
+        what: "undamped eigenproblem",
+        reason: format!("{e:?}"),
+    })?;
+    let s = eig.S().column_vector();
+    let u = eig.U();
+    let values = (0..n).map(|j| s[j].re).collect();
+    // φ = S L⁻ᵀ v (normalized by the caller).
+    let vectors = Mat::from_fn(n, n, |i, j| {
+        scale[i] * (i..n).map(|r| l_inv[(r, i)] * u[(r, j)].re).sum::<f64>()
+    });
+    Ok((values, vectors))
 }

@@ -63,7 +63,7 @@ pub use newmark::{HarmonicLoad, Hook, Load, Newmark, NewmarkState, NoHook, Respo
 pub use trapezoidal::{StateHistory, Trapezoidal, TrapezoidalState};
 
 use crate::error::{Error, Result};
-use crate::linalg::SparseLu;
+use crate::linalg::{SparseLu, ruiz_equilibrate};
 use crate::model::GlobalMatrix;
 use faer::sparse::{SparseColMat, Triplet};
 use num_complex::Complex64;
@@ -167,54 +167,4 @@ fn harmonic_solve(
     x.iter_mut().zip(&cols).for_each(|(v, c)| *v *= c);
     let im = x.split_off(n);
     Ok((x, im))
-}
-
-/// Scales `a` in place to `R a S` with every row and column of largest magnitude ≈ 1 (Ruiz 2001:
-/// repeated division by the square roots of the row and column maxima), returning `(R, S)`.
-/// States of very different units (displacements, velocities, controller states) otherwise
-/// make the factorization look singular.
-fn ruiz_equilibrate(a: &mut GlobalMatrix) -> (Vec<f64>, Vec<f64>) {
-    let n = a.nrows();
-    let (mut rows, mut cols) = (vec![1.0; n], vec![1.0; n]);
-    for _ in 0..20 {
-        let mut row_max = vec![0.0f64; n];
-        let mut col_max = vec![0.0f64; n];
-        for (j, col) in col_max.iter_mut().enumerate() {
-            for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
-                row_max[i] = row_max[i].max(v.abs());
-                *col = col.max(v.abs());
-            }
-        }
-        let factor = |m: f64| {
-            if m > 0.0 && m.is_finite() {
-                1.0 / m.sqrt()
-            } else {
-                1.0
-            }
-        };
-        let r: Vec<f64> = row_max.into_iter().map(factor).collect();
-        let c: Vec<f64> = col_max.into_iter().map(factor).collect();
-        if r.iter().chain(&c).all(|s| (s - 1.0).abs() < 1e-3) {
-            break;
-        }
-        scale_rows(a, &r);
-        for (j, &cj) in c.iter().enumerate() {
-            a.val_of_col_mut(j).iter_mut().for_each(|v| *v *= cj);
-        }
-        rows.iter_mut().zip(&r).for_each(|(s, f)| *s *= f);
-        cols.iter_mut().zip(&c).for_each(|(s, f)| *s *= f);
-    }
-    (rows, cols)
-}
-
-/// `a ← diag(r) a`.
-fn scale_rows(a: &mut GlobalMatrix, r: &[f64]) {
-    for j in 0..a.ncols() {
-        let (symbolic, values) = a.parts_mut();
-        let rows = symbolic.row_idx_of_col_raw(j);
-        let range = symbolic.col_range(j);
-        for (&i, v) in rows.iter().zip(&mut values[range]) {
-            *v *= r[i];
-        }
-    }
 }

@@ -1,9 +1,9 @@
 //! The trapezoidal rule for first-order descriptor systems `E ẏ = A y + f(t)`; the scheme is
 //! documented in [`crate::integrate`].
 
-use super::{HarmonicLoad, Load, check_vector, harmonic_solve, ruiz_equilibrate, scale_rows};
+use super::{HarmonicLoad, Load, check_vector, harmonic_solve};
 use crate::error::{Error, Result};
-use crate::linalg::SparseLu;
+use crate::linalg::{SparseLu, ruiz_equilibrate, scale_rows};
 use crate::model::GlobalMatrix;
 use crate::model::dof::linear_combination;
 use faer::Par;
