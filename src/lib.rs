@@ -27,7 +27,7 @@ pub use analysis::{
     TimeHistory, TimeResponse, TransientStart, UndampedModal, UndampedMode, Whirl,
 };
 pub use damping::{RayleighBasis, RayleighDamping};
-pub use element::{BeamTheory, Disk, PointMass, ShaftElement};
+pub use element::{BeamTheory, Disk, ElementEffects, PointMass, ShaftElement};
 pub use error::{Error, Result};
 pub use integrate::{
     HarmonicLoad, Hook, Load, Newmark, NewmarkState, NoHook, Response, StateHistory, Trapezoidal,

@@ -92,6 +92,11 @@ fn invalid_geometry_and_material_are_named() {
             "shaft segment 0: material: shear_modulus",
         ),
     ];
+    let kappa = |k: f64| ShaftSegment::solid(0.1, 0.05, &s).with_shear_coefficient(k);
+    let cases = cases.into_iter().chain(
+        [0.0, -0.5, f64::NAN, f64::INFINITY]
+            .map(|k| (kappa(k), "shaft segment 0: shear_coefficient")),
+    );
     for (segment, field) in cases {
         let err = RotorBuilder::new().shaft(segment).build().unwrap_err();
         assert_eq!(field_of(err), field);

@@ -2,16 +2,19 @@
 //! kinematics.
 
 use crate::common::{assert_rel, steel};
-use rotordyn::{BeamTheory, CircularSection, Disk, ShaftElement};
+use rotordyn::{BeamTheory, CircularSection, Disk, ElementEffects, Error, ShaftElement};
 
-fn element(theory: BeamTheory) -> ShaftElement {
+fn element(effects: impl Into<ElementEffects>) -> ShaftElement {
     // Short and thick, so that Φ is large and every Φ term matters.
-    ShaftElement::new(0.03, CircularSection::solid(0.05), &steel(), theory).unwrap()
+    ShaftElement::new(0.03, CircularSection::solid(0.05), &steel(), effects).unwrap()
 }
+
+/// A printed 10×10 element matrix, rows and columns in the DOF order of Eq. 1.
+type Printed = [[f64; 10]; 10];
 
 /// Compares two 10×10 matrices entry by entry, relative to the largest entry.
 #[track_caller]
-fn assert_matrix_eq(a: &rotordyn::element::ElementMatrix, b: &[[f64; 10]; 10], tol: f64) {
+fn assert_matrix_eq(a: &rotordyn::element::ElementMatrix, b: &Printed, tol: f64) {
     let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     for i in 0..10 {
         for j in 0..10 {
@@ -26,10 +29,9 @@ fn assert_matrix_eq(a: &rotordyn::element::ElementMatrix, b: &[[f64; 10]; 10], t
     }
 }
 
-#[test]
-fn stiffness_matches_printed_eq7() {
-    let e = element(BeamTheory::Timoshenko);
-    let (l, phi) = (e.length, e.shear_factor());
+/// K_all as printed (Eq. 7) for shear factor `phi`.
+fn printed_eq7(e: &ShaftElement, phi: f64) -> Printed {
+    let l = e.length;
     let (ei, a, i) = (
         e.youngs_modulus * e.section.second_moment(),
         e.section.area(),
@@ -56,18 +58,24 @@ fn stiffness_matches_printed_eq7() {
         [0., -k4, 0., k5, 0., 0., k4, 0., k2, 0.],
         [k4, 0., 0., 0., k5, -k4, 0., 0., 0., k2],
     ].map(|r| r.map(|v| s * v));
+    printed
+}
+
+#[test]
+fn stiffness_matches_printed_eq7() {
+    let e = element(BeamTheory::Timoshenko);
+    let phi = e.shear_factor();
     assert!(
         phi > 0.5,
         "the test element must have a large shear factor, Φ = {phi}"
     );
-    assert_matrix_eq(&e.stiffness_matrix(), &printed, 1e-14);
+    assert_matrix_eq(&e.stiffness_matrix(), &printed_eq7(&e, phi), 1e-14);
 }
 
-#[test]
-fn masses_match_printed_eqs_4_and_5() {
-    let e = element(BeamTheory::Timoshenko);
-    let (l, p) = (e.length, e.shear_factor());
-    let (a, i, rho) = (e.section.area(), e.section.second_moment(), e.density);
+/// M_R as printed (Eq. 4) for shear factor `p`.
+fn printed_eq4(e: &ShaftElement, p: f64) -> Printed {
+    let l = e.length;
+    let (a, rho) = (e.section.area(), e.density);
     let r1 = 13. / 35. + 7. / 10. * p + p * p / 3.;
     let r2 = (1. / 105. + p / 60. + p * p / 120.) * l * l;
     let r3 = (1. + p).powi(2) / 3.;
@@ -89,8 +97,13 @@ fn masses_match_printed_eqs_4_and_5() {
         [0., r6, 0., r7, 0., 0., r4, 0., r2, 0.],
         [-r6, 0., 0., 0., r7, -r4, 0., 0., 0., r2],
     ].map(|r| r.map(|v| rho * a * l / (1. + p).powi(2) * v));
-    assert_matrix_eq(&e.translational_mass_matrix(), &mr, 1e-14);
+    mr
+}
 
+/// M_T as printed (Eq. 5) for shear factor `p`.
+fn printed_eq5(e: &ShaftElement, p: f64) -> Printed {
+    let l = e.length;
+    let (i, rho) = (e.section.second_moment(), e.density);
     let t1 = 6. / 5.;
     let t2 = (2. / 15. + p / 6. + p * p / 3.) * l * l;
     let t3 = -(1. / 30. + p / 6. - p * p / 6.) * l * l;
@@ -108,13 +121,20 @@ fn masses_match_printed_eqs_4_and_5() {
         [0., -t4, 0., t3, 0., 0., t4, 0., t2, 0.],
         [t4, 0., 0., 0., t3, -t4, 0., 0., 0., t2],
     ].map(|r| r.map(|v| rho * i / (l * (1. + p).powi(2)) * v));
-    assert_matrix_eq(&e.rotary_mass_matrix(), &mt, 1e-14);
+    mt
 }
 
 #[test]
-fn gyroscopic_matches_printed_eq6() {
+fn masses_match_printed_eqs_4_and_5() {
     let e = element(BeamTheory::Timoshenko);
-    let (l, p) = (e.length, e.shear_factor());
+    let p = e.shear_factor();
+    assert_matrix_eq(&e.translational_mass_matrix(), &printed_eq4(&e, p), 1e-14);
+    assert_matrix_eq(&e.rotary_mass_matrix(), &printed_eq5(&e, p), 1e-14);
+}
+
+/// G_all as printed (Eq. 6) for shear factor `p`.
+fn printed_eq6(e: &ShaftElement, p: f64) -> Printed {
+    let l = e.length;
     let (g1, g2, g3, g4) = (
         36.0,
         (3. - 15. * p) * l,
@@ -134,7 +154,115 @@ fn gyroscopic_matches_printed_eq6() {
         [-g2, 0., 0., 0., g3, g2, 0., 0., 0., -g4],
         [0., -g2, 0., -g3, 0., 0., g2, 0., g4, 0.],
     ].map(|r| r.map(|v| e.density * e.section.second_moment() / (15. * l * (1. + p).powi(2)) * v));
-    assert_matrix_eq(&e.gyroscopic_matrix(), &printed, 1e-14);
+    printed
+}
+
+#[test]
+fn gyroscopic_matches_printed_eq6() {
+    let e = element(BeamTheory::Timoshenko);
+    assert_matrix_eq(
+        &e.gyroscopic_matrix(),
+        &printed_eq6(&e, e.shear_factor()),
+        1e-14,
+    );
+}
+
+/// Φ = 12 EI/(κ G A L²) of Eq. 2 (errata E1) for the test element's geometry and [`steel`].
+fn eq2_shear_factor(e: &ShaftElement, kappa: f64) -> f64 {
+    let s = steel();
+    12.0 * s.youngs_modulus * e.section.second_moment()
+        / (kappa * s.shear_modulus() * e.section.area() * e.length.powi(2))
+}
+
+/// Cowper's κ of a solid circle, 6 (1 + ν)/(7 + 6ν), for [`steel`] (ν = E/(2G) − 1).
+fn cowper_solid() -> f64 {
+    let s = steel();
+    let nu = s.youngs_modulus / (2.0 * s.shear_modulus()) - 1.0;
+    6.0 * (1.0 + nu) / (7.0 + 6.0 * nu)
+}
+
+#[test]
+fn each_switch_removes_exactly_its_matrix() {
+    let zero = [[0.0; 10]; 10];
+    let add = |a: Printed, b: Printed| -> Printed {
+        std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] + b[i][j]))
+    };
+    for bits in 0..8u8 {
+        let effects = ElementEffects {
+            shear_deformation: bits & 1 != 0,
+            rotary_inertia: bits & 2 != 0,
+            gyroscopic: bits & 4 != 0,
+        };
+        let e = element(effects);
+        let phi = if effects.shear_deformation {
+            eq2_shear_factor(&e, cowper_solid())
+        } else {
+            0.0
+        };
+        assert_rel(e.shear_factor() + 1e-300, phi + 1e-300, 1e-14);
+        let rotary = if effects.rotary_inertia {
+            printed_eq5(&e, phi)
+        } else {
+            zero
+        };
+        // G keeps the rotary-inertia plane matrix (and Φ) when M_T is off.
+        let gyroscopic = if effects.gyroscopic {
+            printed_eq6(&e, phi)
+        } else {
+            zero
+        };
+        assert_matrix_eq(&e.stiffness_matrix(), &printed_eq7(&e, phi), 1e-14);
+        assert_matrix_eq(&e.mass_matrix(), &add(printed_eq4(&e, phi), rotary), 1e-14);
+        assert_matrix_eq(&e.gyroscopic_matrix(), &gyroscopic, 1e-14);
+    }
+}
+
+#[test]
+fn presets_are_their_switches() {
+    let presets = [
+        (BeamTheory::Timoshenko, (true, true, true)),
+        (BeamTheory::Rayleigh, (false, true, true)),
+        (BeamTheory::EulerBernoulli, (false, false, false)),
+    ];
+    for (theory, (shear_deformation, rotary_inertia, gyroscopic)) in presets {
+        let switches = ElementEffects {
+            shear_deformation,
+            rotary_inertia,
+            gyroscopic,
+        };
+        assert_eq!(ElementEffects::from(theory), switches);
+        assert_eq!(element(theory).effects, switches);
+    }
+    assert_eq!(ElementEffects::default(), BeamTheory::Timoshenko.into());
+}
+
+#[test]
+fn shear_coefficient_override_enters_phi_only() {
+    let cowper = element(BeamTheory::Timoshenko);
+    assert_rel(cowper.shear_coefficient, cowper_solid(), 1e-15);
+    let e = cowper.with_shear_coefficient(0.5).unwrap();
+    let phi = eq2_shear_factor(&e, 0.5);
+    assert_rel(e.shear_factor(), phi, 1e-14);
+    assert!(phi > 1.7 * cowper.shear_factor());
+    assert_matrix_eq(&e.stiffness_matrix(), &printed_eq7(&e, phi), 1e-14);
+    assert_matrix_eq(&e.gyroscopic_matrix(), &printed_eq6(&e, phi), 1e-14);
+    // Without shear deformation κ does not matter.
+    let rayleigh = element(BeamTheory::Rayleigh);
+    assert_eq!(
+        rayleigh
+            .with_shear_coefficient(0.5)
+            .unwrap()
+            .stiffness_matrix(),
+        rayleigh.stiffness_matrix()
+    );
+    for bad in [0.0, -0.5, f64::NAN, f64::INFINITY] {
+        match cowper.with_shear_coefficient(bad) {
+            Err(Error::InvalidParameter { field, .. }) => {
+                assert_eq!(field, "shaft element: shear_coefficient")
+            }
+            other => panic!("κ = {bad}: {other:?}"),
+        }
+    }
 }
 
 #[test]

@@ -7,6 +7,7 @@ mod campbell;
 #[cfg(feature = "cli")]
 mod cli;
 mod common;
+mod element_effects;
 mod elements;
 mod harmonic;
 mod loads;

@@ -319,7 +319,7 @@ fn defaults_are_the_builders() {
     let file = ModelFile::from_toml_str(&format!("{STEEL}\n{SHAFT}")).unwrap();
     let rotor = file.build().unwrap();
     assert_eq!(rotor.gravity(), [0.0, -STANDARD_GRAVITY, 0.0]);
-    assert_eq!(rotor.elements()[0].theory, BeamTheory::Timoshenko);
+    assert_eq!(rotor.elements()[0].effects, BeamTheory::Timoshenko.into());
     assert_eq!(rotor.segments()[0].elements, 1);
     assert_eq!(rotor.segments()[0].section.inner_diameter, 0.0);
 }
@@ -341,7 +341,7 @@ fn dofs_and_beam_theories_are_spelled_as_their_rust_names() {
     ] {
         let text = format!("beam_theory = \"{name}\"\n{STEEL}\n{SHAFT}");
         let rotor = ModelFile::from_toml_str(&text).unwrap().build().unwrap();
-        assert_eq!(rotor.elements()[0].theory, theory);
+        assert_eq!(rotor.elements()[0].effects, theory.effects());
     }
     let text = format!("{STEEL}\n{SHAFT}\n[[constraint]]\nnode = 1\nkind = \"clamped\"\n");
     let rotor = ModelFile::from_toml_str(&text).unwrap().build().unwrap();

@@ -4,16 +4,20 @@ use proptest::prelude::*;
 use rotordyn::element::{ElementMatrix, ElementVector};
 use rotordyn::*;
 
-fn theory() -> impl Strategy<Value = BeamTheory> {
-    prop_oneof![
-        Just(BeamTheory::Timoshenko),
-        Just(BeamTheory::Rayleigh),
-        Just(BeamTheory::EulerBernoulli)
-    ]
+/// Any combination of the three switches (the presets among them).
+fn effects() -> impl Strategy<Value = ElementEffects> {
+    any::<(bool, bool, bool)>().prop_map(|(shear_deformation, rotary_inertia, gyroscopic)| {
+        ElementEffects {
+            shear_deformation,
+            rotary_inertia,
+            gyroscopic,
+        }
+    })
 }
 
 prop_compose! {
-    /// Elements with slenderness L/D from 0.1 to 30, any bore, steel to light alloys.
+    /// Elements with slenderness L/D from 0.1 to 30, any bore, steel to light alloys, any
+    /// switches, Cowper's or another shear coefficient.
     fn element()(
         d in 0.005f64..0.5,
         slenderness in 0.1f64..30.0,
@@ -21,10 +25,15 @@ prop_compose! {
         e in 5e10f64..4e11,
         nu in 0.0f64..0.49,
         rho in 1500.0f64..20000.0,
-        theory in theory(),
+        effects in effects(),
+        kappa in prop::option::of(0.3f64..1.2),
     ) -> ShaftElement {
         let m = Material::new("m", rho, e, ShearProperty::PoissonRatio(nu));
-        ShaftElement::new(d * slenderness, CircularSection::hollow(d, bore * d), &m, theory).unwrap()
+        let el = ShaftElement::new(d * slenderness, CircularSection::hollow(d, bore * d), &m, effects);
+        match kappa {
+            Some(k) => el.unwrap().with_shear_coefficient(k).unwrap(),
+            None => el.unwrap(),
+        }
     }
 }
 
@@ -73,16 +82,24 @@ proptest! {
         }
     }
 
-    /// Assembled rotors keep symmetry, skew-symmetry and the free–free null space.
+    /// Assembled rotors keep symmetry, skew-symmetry and the free–free null space, whatever
+    /// the switches of each segment.
     #[test]
     fn assembled_matrices_keep_the_properties(
-        pieces in prop::collection::vec((0.01f64..0.3, 0.01f64..0.1, 1usize..4), 1..5),
+        pieces in prop::collection::vec(
+            (0.01f64..0.3, 0.01f64..0.1, 1usize..4, prop::option::of(effects())),
+            1..5,
+        ),
         disk_at in 0usize..4,
-        theory in theory(),
+        default in effects(),
     ) {
         let steel = Material::paper_steel();
-        let builder = pieces.iter().fold(RotorBuilder::new().beam_theory(theory), |b, &(l, d, n)| {
-            b.shaft(ShaftSegment::solid(l, d, &steel).with_elements(n))
+        let builder = pieces.iter().fold(RotorBuilder::new().beam_theory(default), |b, &(l, d, n, effects)| {
+            let segment = ShaftSegment::solid(l, d, &steel).with_elements(n);
+            b.shaft(match effects {
+                Some(e) => segment.with_effects(e),
+                None => segment,
+            })
         });
         let n_nodes = 1 + pieces.iter().map(|p| p.2).sum::<usize>();
         let rotor = builder.disk(disk_at % n_nodes, Disk::new(3.0, 0.01, 0.02)).build().unwrap();

@@ -10,7 +10,7 @@ mod disk;
 mod shaft;
 
 pub use disk::{Disk, PointMass};
-pub use shaft::{BeamTheory, ShaftElement};
+pub use shaft::{BeamTheory, ElementEffects, ShaftElement};
 
 /// A 10×10 shaft-element matrix in the DOF order of Eq. 1.
 pub type ElementMatrix = nalgebra::SMatrix<f64, 10, 10>;

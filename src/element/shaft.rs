@@ -8,7 +8,8 @@
 //! * y–z plane: `w = y`, `ψ = −θx`, local DOFs `(1, 3, 6, 8)`, so rotation entries change sign.
 //!
 //! This reproduces the printed 10×10 Eqs. 4–7 entry by entry (tested), with Φ corrected per
-//! errata E1.
+//! errata E1. Shear deformation, rotary inertia and the gyroscopic matrix are switched on or
+//! off independently ([`ElementEffects`], presets [`BeamTheory`]).
 
 use super::{ElementMatrix, ElementVector};
 use crate::error::{Result, positive};
@@ -27,7 +28,20 @@ const YZ_SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
 /// Local axial DOFs `(z_a, z_b)`.
 const AXIAL: [usize; 2] = [2, 7];
 
-/// Which effects the beam model includes.
+/// A preset of [`ElementEffects`]: which of shear deformation (Φ, Eq. 2), rotary inertia
+/// (M_T, Eq. 5) and the gyroscopic matrix (G, Eq. 6) the shaft elements include.
+///
+/// | preset | shear deformation | rotary inertia | gyroscopic |
+/// |---|---|---|---|
+/// | `Timoshenko` | yes | yes | yes |
+/// | `Rayleigh` | no (Φ = 0) | yes | yes |
+/// | `EulerBernoulli` | no (Φ = 0) | no | no |
+///
+/// `EulerBernoulli` is the classical Hermite beam, without G: G is the spinning counterpart
+/// of M_T (both come from the rotation of the cross-section), and the classical beam has
+/// neither. ROSS's Euler–Bernoulli element, `ShaftElement(shear_effects=False,
+/// rotary_inertia=False, gyroscopic=True)`, keeps G; here it is
+/// `ElementEffects { gyroscopic: true, ..BeamTheory::EulerBernoulli.effects() }`.
 ///
 /// With the feature `serde` it is written in snake case: `"timoshenko"`, `"rayleigh"`,
 /// `"euler_bernoulli"`.
@@ -43,9 +57,61 @@ pub enum BeamTheory {
     Timoshenko,
     /// Rotary inertia and gyroscopic coupling, no shear deformation (Φ = 0).
     Rayleigh,
-    /// Neither shear deformation nor rotary inertia (Φ = 0, no M_T, no G): the classical
-    /// Hermite beam.
+    /// Neither shear deformation nor rotary inertia nor gyroscopic coupling (Φ = 0, no M_T,
+    /// no G): the classical Hermite beam.
     EulerBernoulli,
+}
+
+impl BeamTheory {
+    /// The switches of this preset (table in [`BeamTheory`]).
+    pub const fn effects(self) -> ElementEffects {
+        let (shear_deformation, rotary_inertia, gyroscopic) = match self {
+            BeamTheory::Timoshenko => (true, true, true),
+            BeamTheory::Rayleigh => (false, true, true),
+            BeamTheory::EulerBernoulli => (false, false, false),
+        };
+        ElementEffects {
+            shear_deformation,
+            rotary_inertia,
+            gyroscopic,
+        }
+    }
+}
+
+/// Which effects a shaft element includes, each switched on its own. The default is
+/// [`BeamTheory::Timoshenko`], all three on; a [`BeamTheory`] converts into its switches.
+///
+/// ```
+/// use rotordyn::{BeamTheory, ElementEffects};
+/// // ROSS's Euler–Bernoulli element: no shear, no rotary inertia, but the gyroscopic matrix.
+/// let ross_eb = ElementEffects { gyroscopic: true, ..BeamTheory::EulerBernoulli.effects() };
+/// assert!(!ross_eb.shear_deformation && !ross_eb.rotary_inertia);
+/// assert_eq!(ElementEffects::from(BeamTheory::Rayleigh),
+///     ElementEffects { shear_deformation: false, ..ElementEffects::default() });
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct ElementEffects {
+    /// Shear deformation: Φ of Eq. 2 in K (Eq. 7), M_R (Eq. 4), M_T (Eq. 5) and G (Eq. 6);
+    /// off, Φ = 0 and the matrices take their Hermite form.
+    pub shear_deformation: bool,
+    /// Rotary inertia of the cross-sections, M_T (Eq. 5); off, M_all = M_R.
+    pub rotary_inertia: bool,
+    /// Gyroscopic coupling, G_all (Eq. 6); off, the element adds nothing to G. On, G is built
+    /// from the rotary-inertia plane matrix (with the element's Φ) whether or not M_T is
+    /// included.
+    pub gyroscopic: bool,
+}
+
+impl Default for ElementEffects {
+    fn default() -> Self {
+        BeamTheory::default().effects()
+    }
+}
+
+impl From<BeamTheory> for ElementEffects {
+    fn from(theory: BeamTheory) -> Self {
+        theory.effects()
+    }
 }
 
 /// A uniform shaft element between two nodes, with the properties its matrices need.
@@ -61,14 +127,17 @@ pub struct ShaftElement {
     pub youngs_modulus: f64,
     /// Shear modulus G \[Pa\].
     pub shear_modulus: f64,
-    /// Shear coefficient κ \[-\] (Cowper, errata E1).
+    /// Shear coefficient κ \[-\] of Φ (Eq. 2): Cowper's (errata E1) unless set by
+    /// [`ShaftElement::with_shear_coefficient`].
     pub shear_coefficient: f64,
-    /// Beam model.
-    pub theory: BeamTheory,
+    /// Which effects the matrices include.
+    pub effects: ElementEffects,
 }
 
 impl ShaftElement {
-    /// An element of `length` \[m\] with `section` of `material`.
+    /// An element of `length` \[m\] with `section` of `material`, including `effects` (a
+    /// [`BeamTheory`] preset or [`ElementEffects`]), with Cowper's shear coefficient (errata
+    /// E1).
     ///
     /// # Errors
     /// If the length is not finite and positive, or the section or material is invalid.
@@ -76,7 +145,7 @@ impl ShaftElement {
         length: f64,
         section: CircularSection,
         material: &Material,
-        theory: BeamTheory,
+        effects: impl Into<ElementEffects>,
     ) -> Result<Self> {
         positive("shaft element: length", length)?;
         section.validate("shaft element")?;
@@ -88,8 +157,19 @@ impl ShaftElement {
             youngs_modulus: material.youngs_modulus,
             shear_modulus: material.shear_modulus(),
             shear_coefficient: section.shear_coefficient(material.poisson_ratio()),
-            theory,
+            effects: effects.into(),
         })
+    }
+
+    /// The element with shear coefficient κ = `kappa` \[-\] in Φ (Eq. 2) instead of
+    /// Cowper's. It has no effect without [`ElementEffects::shear_deformation`].
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) for a `kappa` that is not
+    /// finite and > 0.
+    pub fn with_shear_coefficient(mut self, kappa: f64) -> Result<Self> {
+        self.shear_coefficient = positive("shaft element: shear_coefficient", kappa)?;
+        Ok(self)
     }
 
     /// Mass of the element ρ A L \[kg\].
@@ -97,19 +177,17 @@ impl ShaftElement {
         self.density * self.section.area() * self.length
     }
 
-    /// Shear factor Φ = 12 E I / (κ G A L²) (Eq. 2 with errata E1); zero for the Rayleigh and
-    /// Euler–Bernoulli models.
+    /// Shear factor Φ = 12 E I / (κ G A L²) (Eq. 2 with errata E1); zero without
+    /// [`ElementEffects::shear_deformation`].
     pub fn shear_factor(&self) -> f64 {
-        match self.theory {
-            BeamTheory::Timoshenko => {
-                12.0 * self.youngs_modulus * self.section.second_moment()
-                    / (self.shear_coefficient
-                        * self.shear_modulus
-                        * self.section.area()
-                        * self.length.powi(2))
-            }
-            BeamTheory::Rayleigh | BeamTheory::EulerBernoulli => 0.0,
+        if !self.effects.shear_deformation {
+            return 0.0;
         }
+        12.0 * self.youngs_modulus * self.section.second_moment()
+            / (self.shear_coefficient
+                * self.shear_modulus
+                * self.section.area()
+                * self.length.powi(2))
     }
 
     /// Stiffness matrix K_all (Eq. 7): bending in both planes and axial E A / L.
@@ -164,9 +242,12 @@ impl ShaftElement {
         m
     }
 
-    /// Rotary (cross-section rotational inertia) mass matrix (Eq. 5, the paper's M_T); zero for
-    /// the Euler–Bernoulli model.
+    /// Rotary (cross-section rotational inertia) mass matrix (Eq. 5, the paper's M_T); zero
+    /// without [`ElementEffects::rotary_inertia`].
     pub fn rotary_mass_matrix(&self) -> ElementMatrix {
+        if !self.effects.rotary_inertia {
+            return ElementMatrix::zeros();
+        }
         bending(&self.rotary_plane())
     }
 
@@ -176,15 +257,19 @@ impl ShaftElement {
     }
 
     /// Gyroscopic matrix G_all (Eq. 6), entering the equation of motion as `−Ω G q̇` (Eq. 17)
-    /// for spin Ω about +z. Skew-symmetric; zero for the Euler–Bernoulli model.
+    /// for spin Ω about +z. Skew-symmetric; zero without [`ElementEffects::gyroscopic`].
     ///
     /// With the polar moment J = 2I, it couples the two planes through the rotary-inertia plane
-    /// matrix R: `G[y-plane, x-plane] = (J/I) S R`, `G[x-plane, y-plane] = −(J/I) R S`, with S
-    /// the θx sign flip. For a rigid disk this is Eq. 9 with the sign of errata E3.
+    /// matrix R of Eq. 5 (with the element's Φ, whether or not M_T is included):
+    /// `G[y-plane, x-plane] = (J/I) S R`, `G[x-plane, y-plane] = −(J/I) R S`, with S the θx
+    /// sign flip. For a rigid disk this is Eq. 9 with the sign of errata E3.
     pub fn gyroscopic_matrix(&self) -> ElementMatrix {
+        let mut g = ElementMatrix::zeros();
+        if !self.effects.gyroscopic {
+            return g;
+        }
         let r = self.rotary_plane();
         let polar_over_diametral = 2.0;
-        let mut g = ElementMatrix::zeros();
         for i in 0..4 {
             for j in 0..4 {
                 let v = polar_over_diametral * r[(i, j)];
@@ -228,10 +313,8 @@ impl ShaftElement {
         self.uniform_load_vector([rho_a * g[0], rho_a * g[1], rho_a * g[2]])
     }
 
+    /// The rotary-inertia matrix of one bending plane (Eq. 5), the source of M_T and G.
     fn rotary_plane(&self) -> PlaneMatrix {
-        if self.theory == BeamTheory::EulerBernoulli {
-            return PlaneMatrix::zeros();
-        }
         let (l, phi) = (self.length, self.shear_factor());
         let s = self.density * self.section.second_moment() / (l * (1.0 + phi).powi(2));
         let r1 = 6.0 / 5.0;

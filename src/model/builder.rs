@@ -3,8 +3,8 @@
 
 use super::dof::Dof;
 use super::rotor::{Attached, Rotor, SupportAt};
-use crate::element::{BeamTheory, Disk, PointMass, ShaftElement};
-use crate::error::{Error, Result, finite};
+use crate::element::{BeamTheory, Disk, ElementEffects, PointMass, ShaftElement};
+use crate::error::{Error, Result, finite, positive};
 use crate::material::Material;
 use crate::section::CircularSection;
 use crate::support::Support;
@@ -14,6 +14,25 @@ use std::sync::Arc;
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 
 /// A uniform shaft segment, split into `elements` equal shaft elements.
+///
+/// Its elements include the effects of [`RotorBuilder::beam_theory`] and Cowper's shear
+/// coefficient (errata E1) unless the segment sets its own:
+///
+/// ```
+/// use rotordyn::{BeamTheory, ElementEffects, Material, RotorBuilder, ShaftSegment};
+/// let steel = Material::paper_steel();
+/// let rotor = RotorBuilder::new()
+///     // Timoshenko elements (the default) with κ = 0.75 instead of Cowper's 0.886.
+///     .shaft(ShaftSegment::solid(0.1, 0.05, &steel).with_shear_coefficient(0.75))
+///     // Euler–Bernoulli elements with the gyroscopic matrix (ROSS's Euler–Bernoulli element).
+///     .shaft(ShaftSegment::solid(0.4, 0.03, &steel).with_elements(4).with_effects(
+///         ElementEffects { gyroscopic: true, ..BeamTheory::EulerBernoulli.effects() },
+///     ))
+///     .build()?;
+/// assert_eq!(rotor.elements()[0].shear_coefficient, 0.75);
+/// assert!(rotor.elements()[1].effects.gyroscopic && !rotor.elements()[1].effects.rotary_inertia);
+/// # Ok::<(), rotordyn::Error>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ShaftSegment {
     /// Segment length \[m\].
@@ -24,6 +43,12 @@ pub struct ShaftSegment {
     pub material: Material,
     /// Number of equal elements, ≥ 1.
     pub elements: usize,
+    /// Shear coefficient κ \[-\] of the elements' shear factor Φ (Eq. 2), finite and > 0;
+    /// `None`: Cowper's for the section and material (errata E1).
+    pub shear_coefficient: Option<f64>,
+    /// Effects of the elements (Eqs. 2, 5, 6); `None`: those of
+    /// [`RotorBuilder::beam_theory`].
+    pub effects: Option<ElementEffects>,
 }
 
 impl ShaftSegment {
@@ -34,6 +59,8 @@ impl ShaftSegment {
             section: CircularSection::solid(diameter),
             material: material.clone(),
             elements: 1,
+            shear_coefficient: None,
+            effects: None,
         }
     }
 
@@ -49,6 +76,8 @@ impl ShaftSegment {
             section: CircularSection::hollow(outer_diameter, inner_diameter),
             material: material.clone(),
             elements: 1,
+            shear_coefficient: None,
+            effects: None,
         }
     }
 
@@ -56,6 +85,36 @@ impl ShaftSegment {
     pub fn with_elements(mut self, n: usize) -> Self {
         self.elements = n;
         self
+    }
+
+    /// Shear coefficient κ = `kappa` \[-\] in the elements' Φ (Eq. 2) instead of Cowper's
+    /// (errata E1); checked (finite, > 0) by [`RotorBuilder::build`]. Without shear
+    /// deformation it has no effect.
+    pub fn with_shear_coefficient(mut self, kappa: f64) -> Self {
+        self.shear_coefficient = Some(kappa);
+        self
+    }
+
+    /// The effects of the elements, a [`BeamTheory`] preset or any [`ElementEffects`],
+    /// instead of those of [`RotorBuilder::beam_theory`].
+    pub fn with_effects(mut self, effects: impl Into<ElementEffects>) -> Self {
+        self.effects = Some(effects.into());
+        self
+    }
+
+    /// One of the segment's elements, of `length` \[m\] and `material` (the segment's, or
+    /// the segment's at a temperature), with `effects` and the segment's shear coefficient.
+    pub(crate) fn element(
+        &self,
+        length: f64,
+        material: &Material,
+        effects: ElementEffects,
+    ) -> Result<ShaftElement> {
+        let element = ShaftElement::new(length, self.section, material, effects)?;
+        match self.shear_coefficient {
+            Some(kappa) => element.with_shear_coefficient(kappa),
+            None => Ok(element),
+        }
     }
 }
 
@@ -97,7 +156,7 @@ pub struct RotorBuilder {
     supports: Vec<(Location, Location, Arc<dyn Support>)>,
     constraints: Vec<(Location, Vec<Dof>)>,
     gravity: [f64; 3],
-    theory: BeamTheory,
+    effects: ElementEffects,
 }
 
 impl Default for RotorBuilder {
@@ -116,7 +175,7 @@ impl RotorBuilder {
             supports: Vec::new(),
             constraints: Vec::new(),
             gravity: [0.0, -STANDARD_GRAVITY, 0.0],
-            theory: BeamTheory::Timoshenko,
+            effects: BeamTheory::Timoshenko.effects(),
         }
     }
 
@@ -126,9 +185,11 @@ impl RotorBuilder {
         self
     }
 
-    /// The beam model of all shaft elements (default [`BeamTheory::Timoshenko`]).
-    pub fn beam_theory(mut self, theory: BeamTheory) -> Self {
-        self.theory = theory;
+    /// The beam model of the shaft segments that do not set their own
+    /// ([`ShaftSegment::with_effects`]): a [`BeamTheory`] preset or any [`ElementEffects`]
+    /// (default [`BeamTheory::Timoshenko`]).
+    pub fn beam_theory(mut self, effects: impl Into<ElementEffects>) -> Self {
+        self.effects = effects.into();
         self
     }
 
@@ -198,8 +259,8 @@ impl RotorBuilder {
     ///
     /// # Errors
     /// [`Error::EmptyModel`] without shaft segments; [`Error::InvalidParameter`] for a
-    /// non-finite or non-positive length, diameter, mass or modulus, or zero elements in a
-    /// segment; [`Error::InnerDiameterTooLarge`]; [`Error::NodeOutOfRange`];
+    /// non-finite or non-positive length, diameter, mass, modulus or shear coefficient, or
+    /// zero elements in a segment; [`Error::InnerDiameterTooLarge`]; [`Error::NodeOutOfRange`];
     /// [`Error::NotANode`]; [`Error::DuplicateConstraint`].
     pub fn build(self) -> Result<Rotor> {
         if self.segments.is_empty() {
@@ -217,18 +278,17 @@ impl RotorBuilder {
                     reason: "must be at least 1",
                 });
             }
-            crate::error::positive(format!("{context}: length"), seg.length)?;
+            positive(format!("{context}: length"), seg.length)?;
             seg.section.validate(&context)?;
             seg.material.validate(&format!("{context}: material"))?;
+            if let Some(kappa) = seg.shear_coefficient {
+                positive(format!("{context}: shear_coefficient"), kappa)?;
+            }
             let length = seg.length / seg.elements as f64;
             let start = node_positions[node_positions.len() - 1];
+            let effects = seg.effects.unwrap_or(self.effects);
             for k in 1..=seg.elements {
-                elements.push(ShaftElement::new(
-                    length,
-                    seg.section,
-                    &seg.material,
-                    self.theory,
-                )?);
+                elements.push(seg.element(length, &seg.material, effects)?);
                 element_segment.push(s);
                 node_positions.push(start + seg.length * k as f64 / seg.elements as f64);
             }

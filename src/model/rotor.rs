@@ -95,8 +95,9 @@ impl Rotor {
     /// Poisson's ratio, or unchanged if the material gives G) taken from its material's table E(T) at the element's temperature
     /// `temperatures[e]` \[°C\] (e.g. from
     /// [`ThermalSections::element_temperatures`](crate::thermal::ThermalSections::element_temperatures)).
-    /// Materials without a table keep their modulus. Disks, supports and everything else are
-    /// unchanged.
+    /// Materials without a table keep their modulus. The elements keep their effects and their
+    /// segment's shear coefficient (Cowper's is recomputed from the new Poisson's ratio).
+    /// Disks, supports and everything else are unchanged.
     ///
     /// # Errors
     /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) for a length different from
@@ -119,7 +120,7 @@ impl Rotor {
             crate::error::finite("element temperature", t)?;
             let mut material = self.segments[seg].material.clone();
             material.youngs_modulus = material.youngs_modulus_at(t);
-            *el = ShaftElement::new(el.length, el.section, &material, el.theory)?;
+            *el = self.segments[seg].element(el.length, &material, el.effects)?;
         }
         Ok(rotor)
     }
