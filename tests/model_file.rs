@@ -1548,6 +1548,147 @@ fn load_errors_of_a_changed_model_refer_to_its_written_text() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Element switches and the shear coefficient of a `[[shaft]]` entry
+
+/// Three segments in a file of Euler–Bernoulli elements: the file's theory; its theory with
+/// the gyroscopic matrix (ROSS's Euler–Bernoulli element); Timoshenko without rotary inertia
+/// and κ = 0.6.
+fn switches() -> String {
+    let shafts = r#"
+[[shaft]]
+length = 0.1
+outer_diameter = 0.03
+material = "steel"
+
+[[shaft]]
+gyroscopic = true
+length = 0.2
+outer_diameter = 0.04
+elements = 2
+material = "steel"
+
+[[shaft]]
+beam_theory = "timoshenko"
+rotary_inertia = false
+shear_coefficient = 0.6
+length = 0.1
+outer_diameter = 0.03
+material = "steel"
+"#;
+    format!("beam_theory = \"euler_bernoulli\"\n{STEEL}{shafts}")
+}
+
+#[test]
+fn shaft_entries_set_their_switches_and_shear_coefficient() {
+    let rotor = ModelFile::from_toml_str(&switches())
+        .unwrap()
+        .build()
+        .unwrap();
+    let eb = BeamTheory::EulerBernoulli.effects();
+    let eb_g = ElementEffects {
+        gyroscopic: true,
+        ..eb
+    };
+    let no_rotary = ElementEffects {
+        rotary_inertia: false,
+        ..BeamTheory::Timoshenko.effects()
+    };
+    let effects: Vec<_> = rotor.elements().iter().map(|e| e.effects).collect();
+    assert_eq!(effects, [eb, eb_g, eb_g, no_rotary]);
+    // An entry without the keys follows the builder's default.
+    assert_eq!(rotor.segments()[0].effects, None);
+    // Cowper's κ of a solid circle at ν = 0.3 where the file gives none (errata E1).
+    assert_rel(rotor.elements()[0].shear_coefficient, 7.8 / 8.8, 1e-15);
+    assert_eq!(rotor.elements()[3].shear_coefficient, 0.6);
+
+    let steel = Material::new("steel", 7850.0, 200e9, ShearProperty::PoissonRatio(0.3));
+    let in_code = RotorBuilder::new()
+        .beam_theory(BeamTheory::EulerBernoulli)
+        .shaft(ShaftSegment::solid(0.1, 0.03, &steel))
+        .shaft(
+            ShaftSegment::solid(0.2, 0.04, &steel)
+                .with_elements(2)
+                .with_effects(eb_g),
+        )
+        .shaft(
+            ShaftSegment::solid(0.1, 0.03, &steel)
+                .with_effects(no_rotary)
+                .with_shear_coefficient(0.6),
+        )
+        .build()
+        .unwrap();
+    assert_same_rotor(&rotor, &in_code, 0.0);
+}
+
+#[test]
+fn shaft_switches_and_shear_coefficient_round_trip() {
+    let file = ModelFile::from_toml_str(&switches()).unwrap();
+    let text = file.to_toml_string().unwrap();
+    for key in [
+        "gyroscopic = true",
+        "beam_theory = \"timoshenko\"",
+        "rotary_inertia = false",
+        "shear_coefficient = 0.6",
+    ] {
+        assert!(text.contains(key), "{key}\n{text}");
+    }
+    let again = ModelFile::from_toml_str(&text).unwrap();
+    assert_eq!(again, file);
+    assert_same_rotor(&again.build().unwrap(), &file.build().unwrap(), 0.0);
+
+    // Every key set in code, written and read back.
+    let mut file = ModelFile::from_toml_str(&format!("{STEEL}\n{SHAFT}")).unwrap();
+    file.shaft[0] = ShaftEntry {
+        beam_theory: Some(BeamTheory::Rayleigh),
+        shear_deformation: Some(true),
+        rotary_inertia: Some(false),
+        gyroscopic: Some(false),
+        shear_coefficient: Some(0.75),
+        ..file.shaft[0].clone()
+    };
+    let again = ModelFile::from_toml_str(&file.to_toml_string().unwrap()).unwrap();
+    assert_eq!(again, file);
+    let element = again.build().unwrap().elements()[0];
+    assert_eq!(
+        element.effects,
+        ElementEffects {
+            shear_deformation: true,
+            rotary_inertia: false,
+            gyroscopic: false,
+        }
+    );
+    assert_eq!(element.shear_coefficient, 0.75);
+}
+
+#[test]
+fn bad_shaft_switches_and_shear_coefficients_are_errors_at_their_key() {
+    for bad in ["0.0", "-0.5", "nan", "-inf"] {
+        let new = format!("elements = 2\nshear_coefficient = {bad}");
+        let text = replace_nth(VALID, "elements = 2", &new, 0);
+        let (line, column, message) = error_of(&text);
+        assert_eq!(
+            (line, column),
+            (line_of(&text, "shear_coefficient", 0), 21),
+            "{message}"
+        );
+        assert!(
+            message.starts_with("shaft[1]: invalid shaft segment 1: shear_coefficient = ")
+                && message.ends_with("must be finite and > 0"),
+            "{message}"
+        );
+    }
+    for (new, what) in [
+        ("gyroscopic = 1", "bool"),
+        ("rotary_inertia = \"no\"", "bool"),
+        ("shear_coefficient = true", "f64"),
+        ("beam_theory = \"bernoulli\"", "unknown variant"),
+    ] {
+        let text = replace_nth(VALID, "elements = 2", &format!("elements = 2\n{new}"), 0);
+        assert_error_at(&text, new, 0, what);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Garbage never panics
 
 /// Reading must never panic; what it accepts must build, give its loads and round-trip.

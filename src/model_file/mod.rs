@@ -66,7 +66,7 @@
 //! |---|---|---|
 //! | `name`, `description` | `Option<String>` | free text, not used by the model |
 //! | `gravity = [gx, gy, gz]` | [`RotorBuilder::gravity`] | m/s², default `[0, -9.80665, 0]` |
-//! | `beam_theory` | [`BeamTheory`] | `"timoshenko"` (default), `"rayleigh"`, `"euler_bernoulli"` |
+//! | `beam_theory` | [`BeamTheory`] | `"timoshenko"` (default), `"rayleigh"`, `"euler_bernoulli"`; a `[[shaft]]` entry may set its own, and its switches and κ |
 //! | `[[material]]` | [`MaterialEntry`] | materials, named |
 //! | `[[shaft]]` | [`ShaftEntry`] | shaft segments, left to right |
 //! | `[[disk]]` | [`DiskEntry`] | rigid disks |
@@ -171,7 +171,8 @@ pub struct ModelFile {
     /// Gravitational acceleration `[gx, gy, gz]` \[m/s²\]; default `[0, −9.80665, 0]`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gravity: Option<[f64; 3]>,
-    /// Beam model of every shaft element; default [`BeamTheory::Timoshenko`].
+    /// Beam model of the shaft segments that do not set their own ([`ShaftEntry`]); default
+    /// [`BeamTheory::Timoshenko`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub beam_theory: Option<BeamTheory>,
     /// `[[material]]`: the materials shaft segments refer to by name.
@@ -356,6 +357,7 @@ impl ModelFile {
     fn items(&self) -> std::result::Result<Vec<Item>, FileError> {
         let context = Context {
             materials: material::Materials::new(&self.material)?,
+            beam_theory: self.beam_theory.unwrap_or_default(),
         };
         self.check_size()?;
         let mut items = Vec::new();
@@ -463,6 +465,8 @@ struct Item {
 /// What earlier sections define for later ones.
 struct Context {
     materials: material::Materials,
+    /// The file's beam theory, on which the `[[shaft]]` entries set their switches.
+    beam_theory: BeamTheory,
 }
 
 /// An entry of a `[[section]]` that adds to the rotor builder.

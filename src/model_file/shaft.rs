@@ -2,10 +2,17 @@
 
 use super::source::{FileError, KeyPath};
 use super::{Add, Context, Entry};
+use crate::element::{BeamTheory, ElementEffects};
 use crate::model::ShaftSegment;
 use serde::{Deserialize, Serialize};
 
 /// A `[[shaft]]` entry: a uniform [`ShaftSegment`], appended to the right end of the shaft.
+///
+/// The beam model of its elements is `beam_theory`, else the file's `beam_theory`, with each
+/// of `shear_deformation`, `rotary_inertia` and `gyroscopic` given replacing that preset's
+/// switch ([`ElementEffects`]): `beam_theory = "euler_bernoulli"` with `gyroscopic = true` is
+/// ROSS's Euler–Bernoulli element. An entry without any of the four keys follows the
+/// builder's [`beam_theory`](crate::RotorBuilder::beam_theory).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShaftEntry {
@@ -22,6 +29,22 @@ pub struct ShaftEntry {
     /// [`MAX_ELEMENTS`](super::MAX_ELEMENTS) in all segments).
     #[serde(default = "one")]
     pub elements: usize,
+    /// Beam model of the segment's elements; default the file's `beam_theory`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beam_theory: Option<BeamTheory>,
+    /// Shear deformation (Φ of Eq. 2) on or off; default that of the segment's beam model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shear_deformation: Option<bool>,
+    /// Rotary inertia (M_T of Eq. 5) on or off; default that of the segment's beam model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotary_inertia: Option<bool>,
+    /// Gyroscopic matrix (G of Eq. 6) on or off; default that of the segment's beam model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gyroscopic: Option<bool>,
+    /// Shear coefficient κ \[-\] of Φ (Eq. 2), finite and > 0; default Cowper's for the
+    /// section and material (errata E1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shear_coefficient: Option<f64>,
 }
 
 fn one() -> usize {
@@ -37,7 +60,29 @@ impl Default for ShaftEntry {
             inner_diameter: 0.0,
             material: String::new(),
             elements: 1,
+            beam_theory: None,
+            shear_deformation: None,
+            rotary_inertia: None,
+            gyroscopic: None,
+            shear_coefficient: None,
         }
+    }
+}
+
+impl ShaftEntry {
+    /// The effects the entry sets, on top of the file's beam theory `default`; `None` if it
+    /// sets none.
+    fn effects(&self, default: BeamTheory) -> Option<ElementEffects> {
+        let switches = [self.shear_deformation, self.rotary_inertia, self.gyroscopic];
+        if self.beam_theory.is_none() && switches.iter().all(Option::is_none) {
+            return None;
+        }
+        let preset = self.beam_theory.unwrap_or(default).effects();
+        Some(ElementEffects {
+            shear_deformation: self.shear_deformation.unwrap_or(preset.shear_deformation),
+            rotary_inertia: self.rotary_inertia.unwrap_or(preset.rotary_inertia),
+            gyroscopic: self.gyroscopic.unwrap_or(preset.gyroscopic),
+        })
     }
 }
 
@@ -46,13 +91,15 @@ impl Entry for ShaftEntry {
         let material = context
             .materials
             .get(&self.material, &path.key("material"))?;
-        let segment = ShaftSegment::hollow(
+        let mut segment = ShaftSegment::hollow(
             self.length,
             self.outer_diameter,
             self.inner_diameter,
             material,
         )
         .with_elements(self.elements);
+        segment.shear_coefficient = self.shear_coefficient;
+        segment.effects = self.effects(context.beam_theory);
         Ok(Box::new(move |b| b.shaft(segment.clone())))
     }
 }
