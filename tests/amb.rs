@@ -5,7 +5,7 @@
 //! magnitude/phase form of H, and a resolvent solved here.
 
 use approx::assert_relative_eq;
-use nalgebra::{Matrix5, Vector5};
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use proptest::prelude::*;
 use rotordyn::support::magnetic::{
@@ -68,15 +68,23 @@ fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-/// C (sI − A)⁻¹ B + D solved here with nalgebra's LU, independent of `StateSpace::transfer`.
+/// C (sI − A)⁻¹ B + D + D_v·s solved here with nalgebra's LU, independent of
+/// `StateSpace::transfer`.
 fn resolvent(ss: &StateSpace, s: Complex64) -> Complex64 {
-    let a: Matrix5<Complex64> = ss.a.map(|v| Complex64::new(v, 0.0));
-    let b: Vector5<Complex64> = ss.b.map(|v| Complex64::new(v, 0.0));
-    let x = (Matrix5::<Complex64>::identity() * s - a)
-        .lu()
-        .solve(&b)
-        .expect("regular");
-    (0..5).map(|i| x[i] * ss.c[i]).sum::<Complex64>() + ss.d
+    let n = ss.a.nrows();
+    assert_eq!(
+        (ss.a.ncols(), ss.b.len(), ss.c.len(), ss.states.len()),
+        (n, n, n, n)
+    );
+    let b = DVector::from_fn(n, |i, _| Complex64::new(ss.b[i], 0.0));
+    let x = if n == 0 {
+        b
+    } else {
+        let zero = Complex64::new(0.0, 0.0);
+        let m = DMatrix::from_fn(n, n, |i, j| if i == j { s } else { zero } - ss.a[(i, j)]);
+        m.lu().solve(&b).expect("regular")
+    };
+    (0..n).map(|i| x[i] * ss.c[i]).sum::<Complex64>() + ss.d + s * ss.d_velocity
 }
 
 fn rel_err(a: Complex64, b: Complex64) -> f64 {
@@ -363,14 +371,12 @@ fn stiffness_rises_to_a_maximum_then_turns_negative() {
 
 #[test]
 fn ideal_loop_reduces_to_plain_pid() {
-    // b, a·Ts → 0 (tiny positive): K = k_x + k_i P (kp + kd T0 ω²/(1+T0²ω²)),
-    // C = k_i P (kd/(1+T0²ω²) − kic/ω²). The residual delay τΣ = 2e-18 s shifts the phase by
-    // τΣ·ω; at high ω, where Re PID ≈ kp + kd/T0 is ≈ 8·Im PID, that changes C by about
-    // 8·τΣ·ω ≤ 2e-12 relative at ω ≤ 1e5 (with b = Ts = 1e-15 it would be 1.6e-9).
+    // b = a·Ts = 0: K = k_x + k_i P (kp + kd T0 ω²/(1+T0²ω²)),
+    // C = k_i P (kd/(1+T0²ω²) − kic/ω²), to rounding.
     let ideal = Controller::paper_table1()
         .to_builder()
-        .amplifier_time_constant(1e-18)
-        .delay_time(1e-18)
+        .amplifier_time_constant(0.0)
+        .delay_time(0.0)
         .build()
         .unwrap();
     let amb = MagneticBearing::new(Actuator::paper_table1(), 3.0, ideal).unwrap();
@@ -380,8 +386,8 @@ fn ideal_loop_reduces_to_plain_pid() {
         let k_pid = kx + ki * P * (KP + KD * T0 * omega * omega / den);
         let c_pid = ki * P * (KD / den - KIC / (omega * omega));
         let (k, c) = kc(&amb, omega);
-        assert_relative_eq!(k, k_pid, max_relative = 1e-9);
-        assert_relative_eq!(c, c_pid, max_relative = 1e-9);
+        assert_relative_eq!(k, k_pid, max_relative = 1e-13);
+        assert_relative_eq!(c, c_pid, max_relative = 1e-13);
     }
 }
 
@@ -523,9 +529,14 @@ fn realization_has_an_integrator_pole_and_is_otherwise_stable() {
                 .all(|l| l.re < 0.0),
             "{eig}"
         );
-        // The state order documented: the amplifier current is the output.
-        assert_eq!(StateSpace::STATES[4], "amplifier_current");
-        assert_eq!(controller.current_realization().c[4], 1.0);
+        // The state order documented: the amplifier current is the output; without integral
+        // action there is no integrator state.
+        let ss = controller.current_realization();
+        let n = ss.n_states();
+        assert_eq!(n, if integral { 5 } else { 4 });
+        assert_eq!(ss.states, StateSpace::ALL_STATES[5 - n..]);
+        assert_eq!(ss.states[n - 1], "amplifier_current");
+        assert_eq!(ss.c[n - 1], 1.0);
     }
     // DC: with integral action H ~ P·kic/s; without, H(0) = P·kp.
     let s = jw(1e-3);
@@ -538,12 +549,329 @@ fn realization_has_an_integrator_pole_and_is_otherwise_stable() {
 }
 
 #[test]
-fn state_space_transfer_rejects_its_poles() {
+fn state_space_transfer_rejects_its_poles_and_mismatched_sizes() {
     let ss = Controller::paper_table1().current_realization();
     assert!(matches!(
         ss.transfer(Complex64::new(0.0, 0.0)),
         Err(Error::Singular { .. })
     ));
+    let mut wrong = ss.clone();
+    wrong.b = DVector::zeros(4);
+    assert!(matches!(
+        wrong.transfer(jw(1.0)),
+        Err(Error::Numerical { .. })
+    ));
+    // An improper realization has no finite value at s = ∞.
+    let pd = Controller::builder()
+        .kp(1.0)
+        .kd(1e-3)
+        .amplifier_time_constant(0.0)
+        .derivative_filter_time_constant(0.0)
+        .delay_time(0.0)
+        .build()
+        .unwrap()
+        .current_realization();
+    assert_eq!(pd.transfer(jw(100.0)).unwrap(), Complex64::new(1.0, 0.1));
+    assert!(pd.transfer(jw(f64::INFINITY)).is_err());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ideal elements: b, T0, a·Ts or kic of 0
+
+// Gains of the ideal-element checks: P2 ≠ 1 (the amplifier gain is exercised), P1, P2, P3 not
+// each other's inverse.
+const P1_I: f64 = 1.6e4;
+const P2_I: f64 = 0.7;
+const P3_I: f64 = 5.0;
+
+/// One loop variant: `None` removes a factor (its time constant, or kic, is 0 in the builder).
+#[derive(Debug, Clone, Copy)]
+struct Loop {
+    kic: Option<f64>,
+    t0: Option<f64>,
+    b: Option<f64>,
+    tau: Option<f64>,
+}
+
+impl Loop {
+    fn controller(self) -> Controller {
+        Controller::builder()
+            .sensor_gain(P1_I)
+            .amplifier_gain(P2_I)
+            .controller_gain(P3_I)
+            .kp(KP)
+            .kd(KD)
+            .kic(self.kic.unwrap_or(0.0))
+            .derivative_filter_time_constant(self.t0.unwrap_or(0.0))
+            .amplifier_time_constant(self.b.unwrap_or(0.0))
+            .delay_coefficient(A)
+            .delay_time(self.tau.map_or(0.0, |tau| tau / A))
+            .build()
+            .unwrap()
+    }
+
+    /// H(s) written out here with only the factors present:
+    /// P·(kp [+ kic/s] + kd·s [/(1 + T0 s)]) [· 1/(1 + b s)] [· ((1 − τs)/(1 + τs))²].
+    fn h(self, s: Complex64) -> Complex64 {
+        let one = Complex64::new(1.0, 0.0);
+        let mut pid = KP + KD * s / self.t0.map_or(one, |t0| 1.0 + t0 * s);
+        if let Some(kic) = self.kic {
+            pid += kic / s;
+        }
+        let amplifier = self.b.map_or(one, |b| 1.0 / (1.0 + b * s));
+        let pade = self
+            .tau
+            .map_or(one, |tau| (1.0 - tau * s) / (1.0 + tau * s));
+        P1_I * P2_I * P3_I * pid * amplifier * pade * pade
+    }
+
+    /// The states the realization keeps.
+    fn states(self) -> Vec<&'static str> {
+        let mut names = Vec::new();
+        if self.kic.is_some() {
+            names.push("integrator");
+        }
+        if self.t0.is_some() {
+            names.push("derivative_filter");
+        }
+        if self.tau.is_some() {
+            names.extend(["pade_1", "pade_2"]);
+        }
+        if self.b.is_some() {
+            names.push("amplifier_current");
+        }
+        names
+    }
+}
+
+/// Every combination of removed factors (16).
+fn every_loop() -> Vec<Loop> {
+    (0..16u32)
+        .map(|m| {
+            let keep = |bit: u32, v: f64| (m & (1 << bit) == 0).then_some(v);
+            Loop {
+                kic: keep(0, KIC),
+                t0: keep(1, T0),
+                b: keep(2, B),
+                tau: keep(3, TAU),
+            }
+        })
+        .collect()
+}
+
+/// Test frequencies: the imaginary axis over seven decades and points off it.
+fn test_points() -> Vec<Complex64> {
+    let mut s: Vec<Complex64> = [0.3, 10.0, 838.0, 1e4, 1e5, 3e6].map(jw).to_vec();
+    s.extend([Complex64::new(-50.0, 300.0), Complex64::new(2e3, -7e3)]);
+    s
+}
+
+#[test]
+fn each_removed_factor_is_exactly_one_in_h_and_in_the_realization() {
+    for variant in every_loop() {
+        let c = variant.controller();
+        let ss = c.current_realization();
+        let states = variant.states();
+        assert_eq!(ss.states, states, "{variant:?}");
+        assert_eq!(ss.n_states(), states.len());
+        // Improper exactly when the derivative is unfiltered and the amplifier ideal.
+        let improper = variant.t0.is_none() && variant.b.is_none();
+        let d_v = if improper {
+            P1_I * P2_I * P3_I * KD
+        } else {
+            0.0
+        };
+        assert_relative_eq!(ss.d_velocity, d_v, max_relative = 1e-15);
+        for s in test_points() {
+            let reference = variant.h(s);
+            let h = c.transfer(s);
+            assert!(
+                rel_err(h, reference) < 1e-14,
+                "{variant:?} at {s}: {h} vs {reference}"
+            );
+            let r = resolvent(&ss, s);
+            assert!(
+                rel_err(r, reference) < 1e-12,
+                "{variant:?} at {s}: {r} vs {reference}"
+            );
+            let t = ss.transfer(s).unwrap();
+            assert!(rel_err(t, reference) < 1e-12, "{variant:?} at {s}");
+        }
+        // The realization is exact and minimal: A is lower triangular, its eigenvalues (the
+        // diagonal) are the poles of H, 0 (the integrator), −1/T0, −1/τ (twice) and −1/b,
+        // those present.
+        let n = ss.n_states();
+        assert!(
+            (0..n).all(|i| (i + 1..n).all(|j| ss.a[(i, j)] == 0.0)),
+            "{}",
+            ss.a
+        );
+        let mut poles: Vec<f64> = ss.a.diagonal().iter().copied().collect();
+        let mut expected: Vec<f64> = [
+            variant.kic.map(|_| 0.0),
+            variant.t0.map(|t0| -1.0 / t0),
+            variant.tau.map(|tau| -1.0 / tau),
+            variant.tau.map(|tau| -1.0 / tau),
+            variant.b.map(|b| -1.0 / b),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        poles.sort_by(f64::total_cmp);
+        expected.sort_by(f64::total_cmp);
+        assert_eq!(poles.len(), expected.len());
+        for (p, e) in poles.iter().zip(&expected) {
+            assert!(
+                (p - e).abs() <= 1e-15 / B,
+                "{variant:?}: {poles:?} vs {expected:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn force_realization_has_the_feedthroughs_of_minus_z() {
+    let actuator = Actuator::paper_table1();
+    for variant in every_loop() {
+        let amb = MagneticBearing::new(actuator, 3.0, variant.controller()).unwrap();
+        let (kx, ki) = (amb.displacement_stiffness(), amb.current_stiffness());
+        let force = amb.force_realization(Axis::Y);
+        let current = amb.current_realization(Axis::Y);
+        assert_eq!(force.d, -kx - ki * current.d);
+        assert_eq!(force.d_velocity, -ki * current.d_velocity);
+        let [_, y] = amb.dynamics().unwrap();
+        assert_eq!(y.n_states(), current.n_states());
+        assert_eq!(
+            (y.d, y.d_velocity),
+            (-ki * current.d, -ki * current.d_velocity)
+        );
+        for s in test_points() {
+            let z = kx + ki * variant.h(s);
+            assert!(
+                rel_err(resolvent(&force, s), -z) < 1e-12,
+                "{variant:?} at {s}"
+            );
+        }
+    }
+}
+
+#[test]
+fn damping_at_zero_frequency_is_the_limit_of_im_h_over_omega() {
+    let actuator = Actuator::paper_table1();
+    let without_integrator = every_loop().into_iter().filter(|v| v.kic.is_none());
+    for variant in without_integrator {
+        let c = variant.controller();
+        let amb = MagneticBearing::new(actuator, 3.0, c).unwrap();
+        let (kx, ki) = (amb.displacement_stiffness(), amb.current_stiffness());
+        let p = P1_I * P2_I * P3_I;
+        // Product rule over the factors, each 1 at s = 0 with slopes kd, −b, −2τ, −2τ:
+        let lag = variant.b.unwrap_or(0.0) + 4.0 * variant.tau.unwrap_or(0.0);
+        let slope = p * (KD - KP * lag);
+        assert_relative_eq!(c.static_gain_slope().unwrap(), slope, max_relative = 1e-14);
+        // From the realization: H′(0) = −C A⁻² B + D_v.
+        let ss = c.current_realization();
+        let from_realization = if ss.n_states() == 0 {
+            ss.d_velocity
+        } else {
+            let x = ss.a.clone().lu().solve(&ss.b).unwrap();
+            let x = ss.a.clone().lu().solve(&x).unwrap();
+            -(&ss.c * x)[0] + ss.d_velocity
+        };
+        assert_relative_eq!(from_realization, slope, max_relative = 1e-12);
+        // The coefficients at ω = 0 and their approach: Im H(jω)/ω − H′(0) = O(ω²).
+        let zero = amb.equivalent_coefficients(Axis::X, 0.0).unwrap();
+        assert_relative_eq!(zero.stiffness, kx + ki * p * KP, max_relative = 1e-14);
+        assert_relative_eq!(zero.damping, ki * slope, max_relative = 1e-14);
+        let mut previous = f64::INFINITY;
+        for omega in [100.0, 10.0, 1.0, 0.1] {
+            let err = (c.transfer(jw(omega)).im / omega - slope).abs() / slope.abs();
+            let (k, damping) = kc(&amb, omega);
+            assert_relative_eq!(damping, ki * c.transfer(jw(omega)).im / omega);
+            if omega <= 1.0 {
+                // K(ω) − K(0) = O(ω²): 1.4e-6 relative at 1 rad/s.
+                let dk = (k - zero.stiffness) / zero.stiffness;
+                assert!(dk.abs() <= 1e-5, "{variant:?}: K({omega}) off by {dk:e}");
+            }
+            // Each decade closer cuts the error 100-fold (to rounding).
+            assert!(
+                err < previous / 90.0 || err < 1e-13,
+                "{variant:?}: {err:e} at {omega}"
+            );
+            previous = err;
+        }
+        assert!(previous < 1e-9, "{variant:?}: {previous:e}");
+        // The Support view: coefficients(0), and the static stiffness is K(0).
+        let sc = amb.coefficients(0.0).unwrap();
+        assert_eq!(sc.stiffness[1][1], zero.stiffness);
+        assert_eq!(sc.damping[0][0], zero.damping);
+        let behaviour = amb.static_behaviour().unwrap();
+        assert_eq!(behaviour.holds_position, [false, false]);
+        assert_relative_eq!(
+            behaviour.stiffness[0][0],
+            zero.stiffness,
+            max_relative = 1e-15
+        );
+        let z0 = amb.impedance(Axis::Y, 0.0).unwrap();
+        assert_eq!((z0.re, z0.im), (zero.stiffness, 0.0));
+    }
+    // The hand derivation for the filtered PD without delay:
+    // H = P (kp + kd s/(1+T0 s))/(b s + 1) → H′(0) = P (kd − kp b).
+    let pd = Controller::builder()
+        .sensor_gain(P1_I)
+        .amplifier_gain(P2_I)
+        .controller_gain(P3_I)
+        .kp(KP)
+        .kd(KD)
+        .delay_time(0.0)
+        .build()
+        .unwrap();
+    let hand = P1_I * P2_I * P3_I * (KD - KP * B);
+    assert_relative_eq!(pd.static_gain_slope().unwrap(), hand, max_relative = 1e-15);
+    // With integral action there is no limit: ω = 0 stays an error.
+    let amb = table1(3.0);
+    assert_eq!(amb.controller(Axis::X).static_gain_slope(), None);
+    assert_invalid(amb.impedance(Axis::X, 0.0), "magnetic bearing: omega");
+    assert_invalid(
+        amb.equivalent_coefficients(Axis::X, 0.0),
+        "magnetic bearing: omega",
+    );
+    assert_invalid(amb.coefficients(0.0), "magnetic bearing: omega");
+    // One axis with integral action is enough to make coefficients(0) an error.
+    let mixed =
+        MagneticBearing::with_axis_controllers(actuator, 3.0, pd, Controller::paper_table1())
+            .unwrap();
+    assert!(mixed.equivalent_coefficients(Axis::X, 0.0).is_ok());
+    assert_invalid(mixed.coefficients(0.0), "magnetic bearing: omega");
+}
+
+#[test]
+fn ideal_pd_bearing_is_a_constant_stiffness_and_damping_without_states() {
+    let ideal = Loop {
+        kic: None,
+        t0: None,
+        b: None,
+        tau: None,
+    };
+    let amb = MagneticBearing::new(Actuator::paper_table1(), 3.0, ideal.controller()).unwrap();
+    let (kx, ki) = (amb.displacement_stiffness(), amb.current_stiffness());
+    let p = P1_I * P2_I * P3_I;
+    let (k, c) = (kx + ki * p * KP, ki * p * KD);
+    for omega in [0.0, 1e-3, 1.0, 838.0, 1e5, 1e8] {
+        let (k_w, c_w) = kc(&amb, omega);
+        assert_relative_eq!(k_w, k, max_relative = 1e-15);
+        assert_relative_eq!(c_w, c, max_relative = 1e-14);
+    }
+    let ss = amb.current_realization(Axis::X);
+    assert_eq!(ss.n_states(), 0);
+    assert!(ss.states.is_empty());
+    assert_relative_eq!(ss.d, p * KP, max_relative = 1e-15);
+    assert_relative_eq!(ss.d_velocity, p * KD, max_relative = 1e-15);
+    for axis in amb.dynamics().unwrap() {
+        assert_eq!(axis.n_states(), 0);
+        assert_relative_eq!(axis.d, -ki * p * KP, max_relative = 1e-15);
+        assert_relative_eq!(axis.d_velocity, -c, max_relative = 1e-15);
+    }
+    assert_eq!(amb.static_stiffness(Axis::Y), Some(k));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -652,7 +980,7 @@ fn control_current_balances_the_load_at_a_displaced_actuator() {
 // Invalid inputs
 
 const NOT_POSITIVE: [f64; 5] = [0.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
-const NOT_NON_NEGATIVE: [f64; 4] = [-1.0, f64::NAN, f64::INFINITY, -1e-300];
+const NOT_NON_NEGATIVE: [f64; 5] = [-1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -1e-300];
 
 fn actuator_builder() -> ActuatorBuilder {
     Actuator::builder().pole_area(AB).turns(TURNS).air_gap(GAP)
@@ -731,42 +1059,46 @@ fn check_controller_non_negative(name: &str, set: impl Fn(f64) -> rotordyn::Resu
     check_controller(name, &NOT_NON_NEGATIVE, set);
 }
 
-#[test]
-fn invalid_amplifier_time_constant_is_rejected() {
-    check_controller_positive("amplifier_time_constant", |v| {
-        Controller::builder().amplifier_time_constant(v).build()
-    });
+/// A time constant: 0 allowed (its factor is 1), negative, NaN, ±inf and values too small to
+/// divide by (subnormal) rejected.
+fn check_controller_time(name: &str, set: impl Fn(f64) -> rotordyn::Result<Controller>) {
+    check_controller_non_negative(name, &set);
+    check_controller(name, &[1e-310, f64::MIN_POSITIVE / 4.0], set);
 }
 
 #[test]
-fn invalid_derivative_filter_time_constant_is_rejected() {
-    check_controller_positive("derivative_filter_time_constant", |v| {
+fn invalid_time_constants_are_rejected_and_zero_is_allowed() {
+    check_controller_time("amplifier_time_constant", |v| {
+        Controller::builder().amplifier_time_constant(v).build()
+    });
+    check_controller_time("derivative_filter_time_constant", |v| {
         Controller::builder()
             .derivative_filter_time_constant(v)
             .build()
     });
-}
-
-#[test]
-fn invalid_delay_time_is_rejected() {
-    check_controller_positive("delay_time", |v| {
+    check_controller_time("delay_time", |v| {
         Controller::builder().delay_time(v).build()
     });
-}
-
-#[test]
-fn invalid_delay_coefficient_is_rejected() {
-    check_controller_positive("delay_coefficient", |v| {
+    check_controller_time("delay_coefficient", |v| {
         Controller::builder().delay_coefficient(v).build()
     });
-    // a·Ts underflowing to 0 is caught as well.
-    assert_invalid(
-        Controller::builder()
-            .delay_coefficient(1e-200)
-            .delay_time(1e-200)
-            .build(),
-        "magnetic bearing: delay_coefficient * delay_time",
-    );
+    // a·Ts underflowing to 0 from a, Ts > 0, or too small to divide by, is caught as well; 0
+    // from a = 0 or Ts = 0 is no delay.
+    let product = "magnetic bearing: delay_coefficient * delay_time";
+    for (a, ts) in [(1e-200, 1e-200), (1e-160, 1e-150)] {
+        let built = Controller::builder()
+            .delay_coefficient(a)
+            .delay_time(ts)
+            .build();
+        assert_invalid(built, product);
+    }
+    for (a, ts) in [(0.0, 1e-4), (0.25, 0.0), (0.0, 0.0)] {
+        let c = Controller::builder()
+            .delay_coefficient(a)
+            .delay_time(ts)
+            .build();
+        assert_eq!(c.unwrap().pade_time_constant(), 0.0);
+    }
 }
 
 #[test]

@@ -59,3 +59,45 @@ pub fn sparse(n: usize, entries: &[(usize, usize, f64)]) -> rotordyn::GlobalMatr
         .collect();
     faer::sparse::SparseColMat::try_new_from_triplets(n, n, &t).unwrap()
 }
+
+/// Asserts that each of `roots` makes the dynamic stiffness `s² M + K + Σ Z(axis, s)` of the
+/// non-spinning `rotor` singular, with `Z` the impedance of every support on its node's x or y
+/// (collocated supports): the smallest singular value, after symmetric diagonal scaling, is
+/// below 1e-9 of the largest. An independent frequency-domain check of an exact closed loop.
+pub fn assert_roots_of_dynamic_stiffness(
+    rotor: &rotordyn::Rotor,
+    z: impl Fn(rotordyn::support::magnetic::Axis, num_complex::Complex64) -> num_complex::Complex64,
+    roots: &[num_complex::Complex64],
+) {
+    use rotordyn::Dof;
+    use rotordyn::support::magnetic::Axis;
+    let free = rotor.free_lateral_dofs();
+    let dense = |a: &rotordyn::GlobalMatrix| free.restrict_matrix(a).unwrap().to_dense();
+    let mm = dense(&rotor.mass_matrix().unwrap());
+    let kk = dense(&rotor.stiffness_matrix().unwrap());
+    let n = free.len();
+    for &s in roots {
+        let mut d = nalgebra::DMatrix::from_fn(n, n, |i, j| s * s * mm[(i, j)] + kk[(i, j)]);
+        for at in rotor.supports() {
+            for (axis, dof) in [(Axis::X, Dof::X), (Axis::Y, Dof::Y)] {
+                let i = free.local_index(dof.global(at.node)).unwrap();
+                d[(i, i)] += z(axis, s);
+            }
+        }
+        let scale: Vec<f64> = (0..n).map(|i| 1.0 / d[(i, i)].norm().sqrt()).collect();
+        let d = nalgebra::DMatrix::from_fn(n, n, |i, j| d[(i, j)] * scale[i] * scale[j]);
+        let sv = d.singular_values();
+        let r = sv.min() / sv.max();
+        assert!(r < 1e-9, "root {s}: smallest relative singular value {r:e}");
+    }
+}
+
+/// Every eigenvalue of a modal solution: the oscillatory ones (once per pair, Im λ > 0), then
+/// the real roots.
+pub fn all_eigenvalues(sol: &rotordyn::ModalSolution) -> Vec<num_complex::Complex64> {
+    let real = sol
+        .overdamped
+        .iter()
+        .map(|&r| num_complex::Complex64::new(r, 0.0));
+    sol.modes.iter().map(|m| m.eigenvalue).chain(real).collect()
+}

@@ -1,7 +1,10 @@
 //! Modal analysis against closed forms: Euler–Bernoulli and Timoshenko beams, the spinning
 //! Rayleigh beam, a rigid rotor with gyroscopic split, and the AMB closed loop.
 
-use crate::common::{assert_rel, rayleigh_shaft_coefficients, rigid_rotor, steel};
+use crate::common::{
+    all_eigenvalues, assert_rel, assert_roots_of_dynamic_stiffness, rayleigh_shaft_coefficients,
+    rigid_rotor, steel,
+};
 use num_complex::Complex64;
 use rotordyn::analysis::modal;
 use rotordyn::support::magnetic::Axis;
@@ -290,11 +293,8 @@ fn exact_closed_loop_satisfies_the_characteristic_equation() {
             + bearing.current_stiffness() * bearing.controller(axis).transfer(s)
     };
     let sol = Modal::new(&rotor).modes(usize::MAX).solve().unwrap();
-    let roots: Vec<Complex64> = sol
-        .modes
-        .iter()
-        .map(|m| m.eigenvalue)
-        .chain(sol.overdamped.iter().map(|&r| Complex64::new(r, 0.0)))
+    let roots: Vec<Complex64> = all_eigenvalues(&sol)
+        .into_iter()
         .filter(|l| l.norm() < 1e6) // rigid-body and controller roots, not shaft bending
         .collect();
     // Bounce m s² + 2 Z(s) = 0 and tilt J s² + 2 a² Z(s) = 0, each with its 7 roots, per axis;
@@ -304,25 +304,7 @@ fn exact_closed_loop_satisfies_the_characteristic_equation() {
     // Each closed-loop eigenvalue makes the dynamic stiffness s² M + K + Σ Z(s) (the bearings'
     // impedance on their nodes' x or y) singular: an independent frequency-domain check of the
     // coupled state-space model, including the shaft's flexibility.
-    let free = rotor.free_lateral_dofs();
-    let dense = |a: &GlobalMatrix| free.restrict_matrix(a).unwrap().to_dense();
-    let mm = dense(&rotor.mass_matrix().unwrap());
-    let kk = dense(&rotor.stiffness_matrix().unwrap());
-    let n = free.len();
-    for &s in &roots {
-        let mut d = nalgebra::DMatrix::from_fn(n, n, |i, j| s * s * mm[(i, j)] + kk[(i, j)]);
-        for at in rotor.supports() {
-            for (axis, dof) in [(Axis::X, Dof::X), (Axis::Y, Dof::Y)] {
-                let i = free.local_index(dof.global(at.node)).unwrap();
-                d[(i, i)] += z(axis, s);
-            }
-        }
-        let scale: Vec<f64> = (0..n).map(|i| 1.0 / d[(i, i)].norm().sqrt()).collect();
-        let d = nalgebra::DMatrix::from_fn(n, n, |i, j| d[(i, j)] * scale[i] * scale[j]);
-        let sv = d.singular_values();
-        let r = sv.min() / sv.max();
-        assert!(r < 1e-9, "root {s}: smallest relative singular value {r:e}");
-    }
+    assert_roots_of_dynamic_stiffness(&rotor, z, &roots);
     // The rigid-body equations m s² + 2 Z(s) = 0 and J s² + 2 a² Z(s) = 0 hold too, up to the
     // shaft's small flexibility.
     let a2 = 0.2f64 * 0.2;

@@ -696,6 +696,61 @@ fn invalid_values_are_at_their_key_or_entry() {
 }
 
 #[test]
+fn ideal_magnetic_bearing_elements_are_accepted_and_bad_times_are_at_their_key() {
+    // b = T0 = 0 and no delay (Ts = 0, or a = 0), no integral action: the ideal PD bearing.
+    let zeros = "kd = 2e-3\namplifier_time_constant = 0\nderivative_filter_time_constant = 0.0";
+    let actuator = support::magnetic::Actuator::builder()
+        .pole_area(2.6e-4)
+        .turns(160.0)
+        .air_gap(3e-4)
+        .build()
+        .unwrap();
+    for delay in ["delay_time = 0", "delay_coefficient = 0"] {
+        let text = replace_nth(
+            VALID,
+            "kic = 30.0\nkd = 2e-3",
+            &format!("{zeros}\n{delay}"),
+            0,
+        );
+        let rotor = ModelFile::from_toml_str(&text).unwrap().build().unwrap();
+        let controller = support::magnetic::Controller::builder()
+            .sensor_gain(1.6e4)
+            .controller_gain(4.0)
+            .kp(0.6)
+            .kd(2e-3)
+            .amplifier_time_constant(0.0)
+            .derivative_filter_time_constant(0.0)
+            .delay_time(0.0)
+            .build()
+            .unwrap();
+        let reference = MagneticBearing::new(actuator, 3.0, controller).unwrap();
+        let support = &rotor.supports()[0].support;
+        let dynamics = support.dynamics().unwrap();
+        assert_eq!(dynamics, reference.dynamics().unwrap(), "{delay}");
+        assert!(dynamics.iter().all(|d| d.n_states() == 0));
+        for omega in [0.0, 838.0] {
+            assert_eq!(
+                support.coefficients(omega).unwrap(),
+                reference.coefficients(omega).unwrap()
+            );
+        }
+    }
+    for key in [
+        "amplifier_time_constant",
+        "derivative_filter_time_constant",
+        "delay_time",
+        "delay_coefficient",
+    ] {
+        for bad in ["-1e-4", "nan", "inf", "-inf"] {
+            let line = format!("{key} = {bad}");
+            let text = replace_nth(VALID, "kd = 2e-3", &format!("kd = 2e-3\n{line}"), 1);
+            let what = format!("magnetic_bearing[1].controller: invalid magnetic bearing: {key}");
+            assert_error_at(&text, &line, 0, &what);
+        }
+    }
+}
+
+#[test]
 fn bad_magnetic_bearing_parameters_are_at_their_key() {
     let cases: &[(&str, &str, usize, &str, &str)] = &[
         (
@@ -749,7 +804,7 @@ fn bad_magnetic_bearing_parameters_are_at_their_key() {
         ),
         (
             "kd = 2e-3",
-            "kd = 2e-3\ndelay_time = 0",
+            "kd = 2e-3\ndelay_time = -1e-4",
             0,
             "delay_time",
             "magnetic_bearing[0].controller: invalid magnetic bearing: delay_time",

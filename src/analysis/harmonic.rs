@@ -108,7 +108,8 @@ impl<'a> HarmonicResponse<'a> {
     ///
     /// # Errors
     /// A load of the wrong length or with non-finite entries, support errors at `speed` (a
-    /// magnetic bearing needs Ω > 0), or a singular dynamic stiffness (an undamped resonance).
+    /// magnetic bearing with integral action needs Ω ≠ 0), or a singular dynamic stiffness (an
+    /// undamped resonance).
     pub fn solve(&mut self, speed: f64, load: &[Complex64]) -> Result<Vec<Complex64>> {
         finite("harmonic response: speed", speed)?;
         let n_dofs = self.rotor.n_dofs();

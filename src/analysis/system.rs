@@ -242,11 +242,14 @@ pub(crate) fn support_terms(
                 let k = s.stiffness_entries(&s.support.actuator_stiffness(), [true; 2]);
                 terms.stiffness.extend(k.into_iter().filter_map(on_free));
                 for (dof, dynamics) in [Dof::X, Dof::Y].into_iter().zip(axes) {
+                    dynamics.validate()?;
                     let actuator = free.local_index(dof.global(s.node));
                     let sensor = free.local_index(dof.global(s.sensor_node));
                     if let (Some(a), Some(se)) = (actuator, sensor) {
-                        // f = C z + D u_s: the feedthrough is a (negative) stiffness.
+                        // f = C z + D u_s + D_v u̇_s: the feedthroughs are a (negative)
+                        // stiffness and damping.
                         terms.stiffness.push((a, se, -dynamics.d));
+                        terms.damping.push((a, se, -dynamics.d_velocity));
                     }
                     terms.dynamics.push(DynamicAxis {
                         actuator,

@@ -551,7 +551,10 @@ impl<'a> TimeResponse<'a> {
     }
 
     /// The first-order system `E ẏ = A y` in `y = [q, q̇, z]` with the supports' internal
-    /// states (those without any at Ω).
+    /// states (those without any at Ω). An exact support axis may have no state at all (an
+    /// ideal PD magnetic bearing); its feedthroughs `D`, `D_v` (force per sensor displacement
+    /// and velocity) arrive in `terms.stiffness` and `terms.damping` and enter the velocity
+    /// rows as `−(K_s)` and `−(C_s)`, like a linear bearing's coefficients.
     fn first_order(&self, free: &DofSelection) -> Result<(GlobalMatrix, GlobalMatrix)> {
         let [k, c, m] = self.structural(free)?;
         let terms = support_terms(self.rotor, free, |s| {

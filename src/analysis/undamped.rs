@@ -57,7 +57,7 @@ impl<'a> UndampedModal<'a> {
     }
 
     /// Frequency \[rad/s\] at which the support stiffnesses are evaluated (a magnetic bearing
-    /// needs ω > 0, e.g. the running speed, as in the paper).
+    /// with integral action needs ω > 0, e.g. the running speed, as in the paper).
     pub fn support_frequency(mut self, omega: f64) -> Self {
         self.support_frequency = omega;
         self

@@ -72,7 +72,7 @@ pub struct ControllerEntry {
     /// Power-amplifier gain P2 \[A/V\]; default 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub amplifier_gain: Option<f64>,
-    /// Power-amplifier time constant b \[s\]; default 1·10⁻⁴.
+    /// Power-amplifier time constant b \[s\], ≥ 0 (0: ideal amplifier); default 1·10⁻⁴.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub amplifier_time_constant: Option<f64>,
     /// Controller gain P3 \[-\]; default 1.
@@ -87,13 +87,14 @@ pub struct ControllerEntry {
     /// Derivative gain kd \[s\]; default 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub kd: Option<f64>,
-    /// Derivative filter time constant T0 \[s\]; default 1·10⁻⁴.
+    /// Derivative filter time constant T0 \[s\], ≥ 0 (0: unfiltered derivative); default
+    /// 1·10⁻⁴.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub derivative_filter_time_constant: Option<f64>,
-    /// Delay time Ts \[s\]; default 1·10⁻⁴.
+    /// Delay time Ts \[s\], ≥ 0 (0: no delay); default 1·10⁻⁴.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub delay_time: Option<f64>,
-    /// Delay coefficient a \[-\]; default 0.25.
+    /// Delay coefficient a \[-\], ≥ 0 (0: no delay); default 0.25.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub delay_coefficient: Option<f64>,
 }

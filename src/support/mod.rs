@@ -95,24 +95,74 @@ impl StaticBehaviour {
 /// states to the rotor (the exact closed loop of a magnetic bearing, errata E14):
 ///
 /// ```text
-/// ż = A z + B u_s,      f = C z + D u_s − K_a u_a
+/// ż = A z + B u_s,      f = C z + D u_s + D_v u̇_s − K_a u_a
 /// ```
 ///
 /// with `u_s` the sensor displacement \[m\] and `f` the force on the rotor \[N\] at the
 /// actuator along the same axis; `K_a` is the diagonal entry of
-/// [`Support::actuator_stiffness`] for the axis, added by the analysis. At `s = jω` the
-/// collocated impedance `K_a − C (sI − A)⁻¹ B − D` equals `K(ω) + jω C(ω)` of
-/// [`Support::coefficients`].
+/// [`Support::actuator_stiffness`] for the axis, added by the analysis. The number of states
+/// `z` may be 0 (then `A` is 0×0 and the force is `D u_s + D_v u̇_s − K_a u_a`). At `s = jω` the
+/// collocated impedance `K_a − C (sI − A)⁻¹ B − D − jω D_v` equals `K(ω) + jω C(ω)` of
+/// [`Support::coefficients`]: the analysis adds `−D` to the support stiffness and `−D_v` to
+/// its damping, both on the sensor's displacement.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AxisDynamics {
-    /// State matrix A \[1/s\].
+    /// State matrix A \[1/s\] (n×n, n ≥ 0).
     pub a: DMatrix<f64>,
-    /// Input matrix B (state units per metre per second).
+    /// Input matrix B (n×1; state units per metre per second).
     pub b: DVector<f64>,
-    /// Output matrix C \[N per state unit\].
+    /// Output matrix C (1×n) \[N per state unit\].
     pub c: RowDVector<f64>,
     /// Feedthrough D \[N/m\].
     pub d: f64,
+    /// Velocity feedthrough D_v \[N·s/m\]: the force has the term D_v·u̇_s (an improper loop,
+    /// e.g. an ideal PD magnetic bearing).
+    pub d_velocity: f64,
+}
+
+impl AxisDynamics {
+    /// Number of internal states n.
+    pub fn n_states(&self) -> usize {
+        self.a.nrows()
+    }
+
+    /// Checks that the sizes agree (A n×n, B n×1, C 1×n) and every entry is finite.
+    ///
+    /// # Errors
+    /// [`Error::Numerical`](crate::Error::Numerical) naming what is wrong.
+    pub fn validate(&self) -> Result<()> {
+        let reason = if let Some(sizes) = size_mismatch(&self.a, &self.b, &self.c) {
+            sizes
+        } else if !(self.a.iter().chain(&self.b).chain(&self.c))
+            .chain([&self.d, &self.d_velocity])
+            .all(|v| v.is_finite())
+        {
+            "an entry is not finite".into()
+        } else {
+            return Ok(());
+        };
+        Err(crate::Error::Numerical {
+            what: "exact support model",
+            reason,
+        })
+    }
+}
+
+/// `Some(description)` unless A is n×n, B n×1 and C 1×n for one n.
+pub(crate) fn size_mismatch(
+    a: &DMatrix<f64>,
+    b: &DVector<f64>,
+    c: &RowDVector<f64>,
+) -> Option<String> {
+    let n = a.nrows();
+    (a.ncols() != n || b.len() != n || c.len() != n).then(|| {
+        format!(
+            "A is {n}×{}, B has {} rows and C {} columns",
+            a.ncols(),
+            b.len(),
+            c.len()
+        )
+    })
 }
 
 /// A support model: anything that gives 2×2 stiffness and damping at a frequency.
@@ -123,8 +173,9 @@ pub trait Support: fmt::Debug + Send + Sync {
     /// Stiffness and damping at the motion frequency `omega` \[rad/s\].
     ///
     /// # Errors
-    /// If `omega` is outside the support's domain (for example ω ≤ 0 where the damping of a
-    /// feedback loop, Im Z/ω, is undefined) or its coefficients are not finite there.
+    /// If `omega` is outside the support's domain (for example ω = 0 for a feedback loop with
+    /// integral action, whose impedance has a pole there) or its coefficients are not finite
+    /// there.
     fn coefficients(&self, omega: f64) -> Result<SupportCoefficients>;
 
     /// Whether [`Support::coefficients`] changes with `omega`.

@@ -3,8 +3,8 @@
 //! realization.
 
 use super::state_space::StateSpace;
-use crate::error::{Result, non_negative, positive};
-use nalgebra::{RowSVector, SMatrix, SVector};
+use crate::error::{Error, Result, non_negative, positive};
+use nalgebra::{DMatrix, DVector, RowDVector};
 use num_complex::Complex64;
 
 /// The control loop of one bearing axis, from sensor displacement \[m\] to coil control current
@@ -20,6 +20,11 @@ use num_complex::Complex64;
 /// - b: power-amplifier time constant \[s\] (first-order amplifier, errata E4);
 /// - a, Ts: two cascaded first-order Padé stages of time constant a·Ts each, approximating the
 ///   loop delay e^(−τ·s) with τ = 4·a·Ts \[s\].
+///
+/// Each time constant may be 0, which makes its factor exactly 1: b = 0 an ideal amplifier,
+/// T0 = 0 an unfiltered derivative kd·s, a·Ts = 0 no delay. With kic = 0 as well the *ideal PD
+/// loop* H(s) = P1·P2·P3·(kp + kd·s) is a pure stiffness and damping, the same at every
+/// frequency.
 ///
 /// The defaults for b, Ts and a, which Table 1 omits, are b = 1·10⁻⁴ s, Ts = 1·10⁻⁴ s,
 /// a = 0.25 (so τ = 1·10⁻⁴ s; errata E7).
@@ -142,11 +147,17 @@ impl Controller {
         self.p.kic > 0.0
     }
 
+    /// True if the derivative path has a filter state: kd > 0 and T0 > 0.
+    fn has_derivative_filter(&self) -> bool {
+        self.p.kd > 0.0 && self.p.derivative_filter_time_constant > 0.0
+    }
+
     /// The PID part kp + kic/s + kd·s/(1 + T0·s) \[-\]; the integral term is omitted when
-    /// kic = 0, so that the value at s = 0 is finite then.
+    /// kic = 0, so that the value at s = 0 is finite then, and with T0 = 0 the derivative is
+    /// kd·s exactly.
     fn pid(&self, s: Complex64) -> Complex64 {
         let p = &self.p;
-        let mut g = p.kp + p.kd * s / (1.0 + p.derivative_filter_time_constant * s);
+        let mut g = p.kp + p.kd * first_order_lag(p.derivative_filter_time_constant, s) * s;
         if p.kic != 0.0 {
             g += p.kic / s;
         }
@@ -157,12 +168,17 @@ impl Controller {
     /// \[A/m\] (Eq. 11 as errata E4/E5):
     /// H(s) = P1·P2·P3·(kp + kic/s + kd·s/(1+T0·s))·1/(b·s+1)·((1 − a·Ts·s)/(1 + a·Ts·s))².
     ///
-    /// At a pole of H (s = 0 when kic > 0, s = −1/T0, −1/b, −1/(a·Ts)) the value is not finite.
+    /// A time constant b, T0 or a·Ts of 0 makes its factor exactly 1 (an ideal amplifier, an
+    /// unfiltered derivative, no delay). At a pole of H (s = 0 when kic > 0, s = −1/T0, −1/b,
+    /// −1/(a·Ts)) the value is not finite.
     pub fn transfer(&self, s: Complex64) -> Complex64 {
-        let p = &self.p;
-        let amplifier = 1.0 / (p.amplifier_time_constant * s + 1.0);
+        let amplifier = first_order_lag(self.p.amplifier_time_constant, s);
         let tau = self.pade_time_constant();
-        let pade = (1.0 - tau * s) / (1.0 + tau * s);
+        let pade = if tau == 0.0 {
+            Complex64::new(1.0, 0.0)
+        } else {
+            (1.0 - tau * s) * first_order_lag(tau, s)
+        };
         self.overall_gain() * self.pid(s) * amplifier * pade * pade
     }
 
@@ -172,68 +188,199 @@ impl Controller {
         (!self.has_integral_action()).then(|| self.transfer(Complex64::new(0.0, 0.0)).re)
     }
 
-    /// An exact state-space realization of H(s) (strictly proper: D = 0), from sensor
-    /// displacement u \[m\] to coil control current i_c \[A\]:
-    /// ẋ = A x + B u, i_c = C x, with C (sI − A)⁻¹ B = H(s).
+    /// The slope H′(0) = dH/ds at s = 0 \[A·s/m\], `None` with integral action. Without it,
+    /// by the product rule over the factors of H, each equal to 1 at s = 0, with the slopes
+    /// kd (PID: kp + kd·s/(1+T0·s)), −b (amplifier) and −2·a·Ts (each Padé stage):
     ///
-    /// States, in this order (see [`StateSpace::STATES`]), with g = P1·P3,
-    /// κ = kp + kd/T0 and τ_p = a·Ts:
-    /// 0. integral-action voltage x₀ = g·kic·∫u dt \[V\]: ẋ₀ = g·kic·u;
-    /// 1. derivative-filter voltage x₁ = (g·kd/T0)·u/(1 + T0 s) \[V\]:
+    /// ```text
+    /// H′(0) = P1·P2·P3·(kd − kp·(b + 4·a·Ts))
+    /// ```
+    ///
+    /// As H is real-rational, Im H(jω) = H′(0)·ω + O(ω³): the limit of Im H(jω)/ω as ω → 0,
+    /// which gives the damping C_amb(0) = k_i·H′(0) of Eq. 11.
+    pub fn static_gain_slope(&self) -> Option<f64> {
+        let p = &self.p;
+        let lag = p.amplifier_time_constant + 4.0 * self.pade_time_constant();
+        (!self.has_integral_action()).then(|| self.overall_gain() * (p.kd - p.kp * lag))
+    }
+
+    /// An exact state-space realization of H(s) from sensor displacement u \[m\] to coil control
+    /// current i_c \[A\]:
+    ///
+    /// ```text
+    /// ẋ = A x + B u,     i_c = C x + D u + D_v u̇,     C (sI − A)⁻¹ B + D + D_v·s = H(s)
+    /// ```
+    ///
+    /// It is the cascade of the factors of H, signal by signal, with g = P1·P3, τ_p = a·Ts and
+    /// a state only where a factor needs one (named in [`StateSpace::states`], a subsequence of
+    /// [`StateSpace::ALL_STATES`]):
+    /// 0. `integrator`, only if kic > 0: x₀ = g·kic·∫u dt \[V\], ẋ₀ = g·kic·u;
+    /// 1. `derivative_filter`, only if kd > 0 and T0 > 0: x₁ = (g·kd/T0)·u/(1 + T0 s) \[V\],
     ///    ẋ₁ = (g·(kd/T0)·u − x₁)/T0;
     ///
-    ///    the PID output is then v = x₀ − x₁ + g·κ·u \[V\];
-    /// 2. first Padé state \[V\]: ẋ₂ = (v − x₂)/τ_p, output w₁ = 2x₂ − v;
-    /// 3. second Padé state \[V\]: ẋ₃ = (w₁ − x₃)/τ_p, output w₂ = 2x₃ − w₁;
-    /// 4. amplifier (coil control) current x₄ = i_c \[A\]: ẋ₄ = (P2·w₂ − x₄)/b.
+    ///    the PID output is then v = x₀ − x₁ + g·κ·u \[V\] with κ = kp + kd/T0, or, with
+    ///    T0 = 0 (unfiltered derivative), v = x₀ + g·kp·u + g·kd·u̇;
+    /// 2. `pade_1`, only if τ_p > 0: ẋ₂ = (v − x₂)/τ_p \[V\], output w₁ = 2x₂ − v (else w₁ = v);
+    /// 3. `pade_2`, only if τ_p > 0: ẋ₃ = (w₁ − x₃)/τ_p \[V\], output w₂ = 2x₃ − w₁ (else
+    ///    w₂ = w₁);
+    /// 4. `amplifier_current`, only if b > 0: x₄ = i_c \[A\], ẋ₄ = (P2·w₂ − x₄)/b (else
+    ///    i_c = P2·w₂).
     ///
-    /// A is lower triangular with diagonal (0, −1/T0, −1/τ_p, −1/τ_p, −1/b): the integrator's
-    /// eigenvalue 0 is the integral action. Without integral action (kic = 0) state 0 would be
-    /// an uncontrollable marginal mode; it is then fully decoupled (B₀ = 0, column 0 of A zero
-    /// below the diagonal, A₀₀ = −1/T0): a stable mode that is neither excited nor observed, so
-    /// that the realization stays exact (same H) and a closed loop built from it shows no
-    /// spurious eigenvalue at 0.
+    /// A dropped state would be identically zero, or (the integrator with kic = 0) an
+    /// uncontrollable marginal mode at s = 0, which a closed loop would show as a spurious
+    /// eigenvalue 0. With all five states A is lower triangular with diagonal
+    /// (0, −1/T0, −1/τ_p, −1/τ_p, −1/b) and D = D_v = 0 (docs/theory.md §6 writes it out).
+    ///
+    /// With T0 = 0 and kd > 0 the cascade is driven by u and u̇: ẋ = A x + B u + B₁ u̇,
+    /// i_c = C x + D₀ u + D₁ u̇. The shifted states ξ = x − B₁ u remove u̇ from the state
+    /// equation, ξ̇ = A ξ + (B + A B₁) u, i_c = C ξ + (D₀ + C B₁) u + D₁ u̇: the Padé and
+    /// amplifier states are then the voltages and the current less multiples of u, and H has
+    /// the feedthrough D = P2·g·kd/b (b > 0) or, with b = 0 too, is improper with the velocity
+    /// feedthrough D_v = P1·P2·P3·kd. The ideal PD loop (kic = b = T0 = a·Ts = 0) has no
+    /// state at all: i_c = P1·P2·P3·(kp·u + kd·u̇).
     pub fn current_realization(&self) -> StateSpace {
         let p = &self.p;
         let g = p.sensor_gain * p.controller_gain;
         let t0 = p.derivative_filter_time_constant;
-        let kd_t0 = p.kd / t0;
-        let kappa = p.kp + kd_t0;
+        let kd_t0 = p.kd / t0; // used only with the filter (T0 > 0)
+        // The PID: y = g·(kp·u + kd·u̇) with T0 = 0, g·κ·u with the filter state.
+        let mut chain = Cascade::feedthrough(if self.has_derivative_filter() {
+            [g * (p.kp + kd_t0), 0.0]
+        } else if t0 == 0.0 {
+            [g * p.kp, g * p.kd]
+        } else {
+            [g * p.kp, 0.0] // kd = 0: no derivative path
+        });
+        if self.has_integral_action() {
+            chain = chain.with_state(StateSpace::ALL_STATES[0], 0.0, g * p.kic, 1.0);
+        }
+        if self.has_derivative_filter() {
+            chain = chain.with_state(StateSpace::ALL_STATES[1], -1.0 / t0, g * kd_t0 / t0, -1.0);
+        }
         let tau = self.pade_time_constant();
+        if tau > 0.0 {
+            for &name in &StateSpace::ALL_STATES[2..4] {
+                chain = chain.then_state(name, -1.0 / tau, 1.0 / tau, 2.0, -1.0);
+            }
+        }
         let b = p.amplifier_time_constant;
         let p2 = p.amplifier_gain;
-
-        // Rows: v, w1, w2 in terms of (x, u) = ([x0..x4], u), then each derivative.
-        // v  = x0 − x1 + gκ u
-        // w1 = −x0 + x1 + 2 x2 − gκ u
-        // w2 = x0 − x1 − 2 x2 + 2 x3 + gκ u
-        // Integrator column: 1 with integral action; without it, state 0 is decoupled.
-        let (i, a00) = if self.has_integral_action() {
-            (1.0, 0.0)
+        chain = if b > 0.0 {
+            chain.then_state(StateSpace::ALL_STATES[4], -1.0 / b, p2 / b, 1.0, 0.0)
         } else {
-            (0.0, -1.0 / t0)
+            chain.then_gain(p2)
         };
-        #[rustfmt::skip]
-        let a = SMatrix::<f64, 5, 5>::from_row_slice(&[
-            a00,             0.0,          0.0,               0.0,            0.0,
-            0.0,             -1.0 / t0,    0.0,               0.0,            0.0,
-            i / tau,         -1.0 / tau,   -1.0 / tau,        0.0,            0.0,
-            -i / tau,        1.0 / tau,    2.0 / tau,         -1.0 / tau,     0.0,
-            i * p2 / b,      -p2 / b,      -2.0 * p2 / b,     2.0 * p2 / b,   -1.0 / b,
-        ]);
-        let bv = SVector::<f64, 5>::from_column_slice(&[
-            g * p.kic,
-            g * kd_t0 / t0,
-            g * kappa / tau,
-            -g * kappa / tau,
-            p2 * g * kappa / b,
-        ]);
-        let c = RowSVector::<f64, 5>::from_row_slice(&[0.0, 0.0, 0.0, 0.0, 1.0]);
-        StateSpace {
+        chain.without_input_rate()
+    }
+}
+
+/// 1/(1 + t·s), exactly 1 for t = 0.
+fn first_order_lag(t: f64, s: Complex64) -> Complex64 {
+    if t == 0.0 {
+        Complex64::new(1.0, 0.0)
+    } else {
+        1.0 / (1.0 + t * s)
+    }
+}
+
+/// A SISO realization driven by the input u and its rate u̇, built up block by block:
+/// ẋ = A x + B₀ u + B₁ u̇, y = C x + D₀ u + D₁ u̇ (`b[k]`, `d[k]` for k = 0, 1).
+#[derive(Debug)]
+struct Cascade {
+    a: DMatrix<f64>,
+    b: [DVector<f64>; 2],
+    c: RowDVector<f64>,
+    d: [f64; 2],
+    states: Vec<&'static str>,
+}
+
+impl Cascade {
+    /// The static block y = D₀ u + D₁ u̇, without states.
+    fn feedthrough(d: [f64; 2]) -> Self {
+        Self {
+            a: DMatrix::zeros(0, 0),
+            b: [DVector::zeros(0), DVector::zeros(0)],
+            c: RowDVector::zeros(0),
+            d,
+            states: Vec::new(),
+        }
+    }
+
+    /// This realization in parallel with the one-state block ẋ' = α x' + β u, output γ x'
+    /// (added to y).
+    fn with_state(self, name: &'static str, alpha: f64, beta: f64, gamma: f64) -> Self {
+        let (coupling, d) = (RowDVector::zeros(self.states.len()), self.d);
+        self.bordered(name, alpha, coupling, [beta, 0.0], (1.0, gamma), d)
+    }
+
+    /// This realization followed in series by the one-state block ẋ' = α x' + β y,
+    /// y' = γ x' + δ y.
+    fn then_state(self, name: &'static str, alpha: f64, beta: f64, gamma: f64, delta: f64) -> Self {
+        let (coupling, d) = (&self.c * beta, self.d);
+        let b = d.map(|d| beta * d);
+        self.bordered(
+            name,
+            alpha,
+            coupling,
+            b,
+            (delta, gamma),
+            d.map(|d| delta * d),
+        )
+    }
+
+    /// The realization with one more state x': ẋ' = α x' + (coupling)·x + b₀ u + b₁ u̇,
+    /// output (scale·C, γ) on (x, x') and feedthrough `d`.
+    fn bordered(
+        self,
+        name: &'static str,
+        alpha: f64,
+        coupling: RowDVector<f64>,
+        b: [f64; 2],
+        (scale, gamma): (f64, f64),
+        d: [f64; 2],
+    ) -> Self {
+        let n = self.states.len();
+        let a = DMatrix::from_fn(n + 1, n + 1, |i, j| match (i < n, j < n) {
+            (true, true) => self.a[(i, j)],
+            (true, false) => 0.0,
+            (false, true) => coupling[j],
+            (false, false) => alpha,
+        });
+        let c = RowDVector::from_fn(n + 1, |_, j| if j < n { scale * self.c[j] } else { gamma });
+        let [b0, b1] = self.b;
+        let mut states = self.states;
+        states.push(name);
+        Self {
             a,
-            b: bv,
+            b: [b0.push(b[0]), b1.push(b[1])],
             c,
-            d: 0.0,
+            d,
+            states,
+        }
+    }
+
+    /// This realization followed by the static gain k: y' = k·y.
+    fn then_gain(self, k: f64) -> Self {
+        Self {
+            c: self.c * k,
+            d: self.d.map(|d| k * d),
+            ..self
+        }
+    }
+
+    /// The realization in the shifted states ξ = x − B₁ u, driven by u alone:
+    /// ξ̇ = A ξ + (B₀ + A B₁) u, y = C ξ + (D₀ + C B₁) u + D₁ u̇.
+    fn without_input_rate(self) -> StateSpace {
+        let [b0, b1] = self.b;
+        let b = &self.a * &b1 + b0;
+        let d = self.d[0] + self.c.dot(&b1.transpose());
+        StateSpace {
+            a: self.a,
+            b,
+            c: self.c,
+            d,
+            d_velocity: self.d[1],
+            states: self.states,
         }
     }
 }
@@ -286,7 +433,8 @@ impl ControllerBuilder {
         self
     }
 
-    /// Power-amplifier time constant b \[s\], > 0 (default 1·10⁻⁴ s).
+    /// Power-amplifier time constant b \[s\], ≥ 0 (default 1·10⁻⁴ s); 0: an ideal amplifier,
+    /// factor 1/(b·s + 1) = 1 and no amplifier state.
     pub fn amplifier_time_constant(mut self, b: f64) -> Self {
         self.amplifier_time_constant = b;
         self
@@ -316,19 +464,21 @@ impl ControllerBuilder {
         self
     }
 
-    /// Derivative filter time constant T0 \[s\], > 0.
+    /// Derivative filter time constant T0 \[s\], ≥ 0 (default 1·10⁻⁴ s); 0: the unfiltered
+    /// derivative kd·s, no filter state.
     pub fn derivative_filter_time_constant(mut self, t0: f64) -> Self {
         self.derivative_filter_time_constant = t0;
         self
     }
 
-    /// Delay time Ts \[s\], > 0 (default 1·10⁻⁴ s).
+    /// Delay time Ts \[s\], ≥ 0 (default 1·10⁻⁴ s); 0: no delay (a·Ts = 0, no Padé states).
     pub fn delay_time(mut self, ts: f64) -> Self {
         self.delay_time = ts;
         self
     }
 
-    /// Delay coefficient a \[-\], > 0 (default 0.25); each Padé stage has time constant a·Ts.
+    /// Delay coefficient a \[-\], ≥ 0 (default 0.25); each Padé stage has time constant a·Ts,
+    /// and a = 0 means no delay.
     pub fn delay_coefficient(mut self, a: f64) -> Self {
         self.delay_coefficient = a;
         self
@@ -337,34 +487,56 @@ impl ControllerBuilder {
     /// Validates and builds the controller.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) with field
-    /// `"magnetic bearing: <setter name>"` if a gain P1, P2, P3 or a time constant b, T0, Ts or
-    /// the coefficient a is not finite and > 0, or kp, kic, kd is not finite and ≥ 0, or the
-    /// overall gain P1·P2·P3 or the Padé time constant a·Ts underflows to 0 or overflows.
+    /// [`Error::InvalidParameter`] with field `"magnetic bearing: <setter name>"` if a gain
+    /// P1, P2, P3 is not finite and > 0, kp, kic, kd is not finite and ≥ 0, a time constant b,
+    /// T0, Ts or the coefficient a is not finite and ≥ 0 or so small (subnormal) that its
+    /// reciprocal overflows, or if the overall gain P1·P2·P3 underflows to 0 or overflows, or
+    /// the Padé time constant a·Ts (field `"delay_coefficient * delay_time"`) overflows,
+    /// underflows to 0 from a, Ts > 0, or is subnormal.
     pub fn build(self) -> Result<Controller> {
         const F: &str = "magnetic bearing: ";
         let f = |name: &str| format!("{F}{name}");
         positive(f("sensor_gain"), self.sensor_gain)?;
         positive(f("amplifier_gain"), self.amplifier_gain)?;
-        positive(f("amplifier_time_constant"), self.amplifier_time_constant)?;
+        time_constant(f("amplifier_time_constant"), self.amplifier_time_constant)?;
         positive(f("controller_gain"), self.controller_gain)?;
         non_negative(f("kp"), self.kp)?;
         non_negative(f("kic"), self.kic)?;
         non_negative(f("kd"), self.kd)?;
-        positive(
+        time_constant(
             f("derivative_filter_time_constant"),
             self.derivative_filter_time_constant,
         )?;
-        positive(f("delay_time"), self.delay_time)?;
-        positive(f("delay_coefficient"), self.delay_coefficient)?;
+        time_constant(f("delay_time"), self.delay_time)?;
+        time_constant(f("delay_coefficient"), self.delay_coefficient)?;
         positive(
             f("sensor_gain * amplifier_gain * controller_gain"),
             self.sensor_gain * self.amplifier_gain * self.controller_gain,
         )?;
-        positive(
-            f("delay_coefficient * delay_time"),
-            self.delay_coefficient * self.delay_time,
-        )?;
+        let tau = self.delay_coefficient * self.delay_time;
+        let field = f("delay_coefficient * delay_time");
+        if tau == 0.0 && self.delay_coefficient > 0.0 && self.delay_time > 0.0 {
+            return Err(Error::InvalidParameter {
+                field,
+                value: tau,
+                reason: "underflows to 0 although a and Ts are > 0",
+            });
+        }
+        time_constant(field, tau)?;
         Ok(Controller { p: self })
     }
+}
+
+/// Checks a time constant \[s\] (or the delay coefficient): finite and ≥ 0, 0 meaning that its
+/// factor of H is 1, and, if > 0, with a finite reciprocal (the realization divides by it).
+fn time_constant(field: String, value: f64) -> Result<f64> {
+    let value = non_negative(field.as_str(), value)?;
+    if value > 0.0 && !value.recip().is_finite() {
+        return Err(Error::InvalidParameter {
+            field,
+            value,
+            reason: "must be 0 or large enough that its reciprocal is finite",
+        });
+    }
+    Ok(value)
 }

@@ -6,7 +6,8 @@
 //!   current, Eq. 10: k_x = −μ0 A_b N² I_b² cos α / δ0³ \[N/m\], k_i = μ0 A_b N² I_b cos α / δ0²
 //!   \[N/A\];
 //! - [`Controller`] (`controller.rs`): sensor, PID, loop delay and power amplifier of one axis,
-//!   the transfer function H(s) inside Eq. 11 and its exact five-state realization;
+//!   the transfer function H(s) inside Eq. 11 and its exact realization (up to five states,
+//!   fewer where a time constant or the integral gain is 0);
 //! - [`StateSpace`] (`state_space.rs`): the realization's matrices;
 //! - [`MagneticBearing`] (this file): actuator + bias current + one controller per axis, the
 //!   equivalent coefficients of Eq. 11, the nodal blocks of Eq. 12, the static behaviour, and
@@ -29,7 +30,11 @@
 //! K_amb(ω) = k_x + k_i·Re H(jω),     C_amb(ω) = k_i·Im H(jω)/ω,     f = −K_amb u − C_amb u̇.
 //! ```
 //!
-//! ω is the frequency of the motion (errata E6), not necessarily the spin speed. Through the
+//! ω is the frequency of the motion (errata E6), not necessarily the spin speed. Without
+//! integral action (kic = 0) the coefficients extend to ω = 0: K_amb(0) = k_x + k_i·H(0) and
+//! C_amb(0) = k_i·H′(0), the limit of k_i·Im H(jω)/ω. The ideal PD bearing (b = T0 = a·Ts = 0,
+//! kic = 0) has the constant K = k_x + k_i·P1·P2·P3·kp, C = k_i·P1·P2·P3·kd, like a
+//! [`LinearBearing`](super::LinearBearing). Through the
 //! [`Support`] trait the bearing reports K_amb, C_amb as its coefficients and k_x as its
 //! [`actuator_stiffness`](Support::actuator_stiffness), so that the rotor assembly applies k_x
 //! to the actuator's displacement and the rest to the sensor's: exact for non-collocated
@@ -38,13 +43,13 @@
 //! # Coupling the exact controller to a rotor model
 //! For a time-domain or eigenvalue analysis with the exact loop (errata E14), use per axis the
 //! current realization [`MagneticBearing::current_realization`] (ẋ = A x + B u_s,
-//! i_c = C x): feed it the rotor displacement at the sensor node, and apply at the actuator
-//! node the force −k_x·u_a − k_i·C x. This works for non-collocated sensors. For a collocated
-//! sensor, [`MagneticBearing::force_realization`] gives the force directly: f = C_c x + D_c u
-//! with C_c = −k_i·C and D_c = −k_x.
+//! i_c = C x + D u_s + D_v u̇_s): feed it the rotor displacement at the sensor node, and apply
+//! at the actuator node the force −k_x·u_a − k_i·i_c. This works for non-collocated sensors.
+//! For a collocated sensor, [`MagneticBearing::force_realization`] gives the force directly:
+//! f = C_c x + D_c u + D_v,c u̇ with C_c = −k_i·C, D_c = −k_x − k_i·D and D_v,c = −k_i·D_v.
 //!
 //! The derivation, the errata and the state-space matrices written out are in the theory
-//! document (`docs/amb.md`).
+//! document (`docs/theory.md` §6).
 
 mod actuator;
 mod controller;
@@ -55,7 +60,7 @@ pub use controller::{Controller, ControllerBuilder};
 pub use state_space::StateSpace;
 
 use super::{StaticBehaviour, Support, SupportCoefficients};
-use crate::error::{Error, Result, finite, positive};
+use crate::error::{Error, Result, finite, non_negative};
 use nalgebra::SMatrix;
 use num_complex::Complex64;
 
@@ -224,13 +229,21 @@ impl MagneticBearing {
     }
 
     /// The impedance Z(jω) = k_x + k_i·H(jω) of `axis` \[N/m\] at the motion frequency `omega`
-    /// \[rad/s\]: the (collocated) bearing force on the rotor is −Z·u.
+    /// \[rad/s\]: the (collocated) bearing force on the rotor is −Z·u. At ω = 0 (no integral
+    /// action) it is the static stiffness k_x + k_i·H(0).
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] (`"magnetic bearing: omega"`) unless ω is finite and > 0 and
-    /// Z is finite there.
+    /// [`Error::InvalidParameter`] (`"magnetic bearing: omega"`) unless ω is finite and ≥ 0,
+    /// and > 0 if the axis has integral action (a pole of H at 0), and Z is finite there.
     pub fn impedance(&self, axis: Axis, omega: f64) -> Result<Complex64> {
-        let omega = positive("magnetic bearing: omega", omega)?;
+        let omega = non_negative("magnetic bearing: omega", omega)?;
+        if omega == 0.0 && self.controller(axis).has_integral_action() {
+            return Err(Error::InvalidParameter {
+                field: "magnetic bearing: omega".into(),
+                value: omega,
+                reason: "must be > 0 with integral action (kic > 0: H has a pole at 0)",
+            });
+        }
         let h = self.controller(axis).transfer(Complex64::new(0.0, omega));
         let z = self.k_x + self.k_i * h;
         if z.re.is_finite() && z.im.is_finite() {
@@ -244,16 +257,24 @@ impl MagneticBearing {
     /// C_amb(ω) = k_i·Im H(jω)/ω of `axis` (Eq. 11, errata E4/E5) at the motion frequency
     /// `omega` \[rad/s\] (errata E6).
     ///
+    /// Without integral action ω = 0 is allowed: K_amb(0) = k_x + k_i·H(0) and C_amb(0) is the
+    /// limit k_i·H′(0) = k_i·P1·P2·P3·(kd − kp·(b + 4·a·Ts)) of k_i·Im H(jω)/ω
+    /// ([`Controller::static_gain_slope`]).
+    ///
     /// # Errors
-    /// [`Error::InvalidParameter`] (`"magnetic bearing: omega"`) unless ω is finite and > 0
-    /// (C_amb is undefined at ω = 0) and the coefficients are finite there.
+    /// [`Error::InvalidParameter`] (`"magnetic bearing: omega"`) unless ω is finite and ≥ 0,
+    /// and > 0 with integral action (C_amb → −∞ as ω → 0 then), and the coefficients are
+    /// finite there.
     pub fn equivalent_coefficients(
         &self,
         axis: Axis,
         omega: f64,
     ) -> Result<EquivalentCoefficients> {
         let z = self.impedance(axis, omega)?;
-        let damping = z.im / omega;
+        let damping = match self.controller(axis).static_gain_slope() {
+            Some(slope) if omega == 0.0 => self.k_i * slope,
+            _ => z.im / omega,
+        };
         if !damping.is_finite() {
             return Err(non_finite(omega));
         }
@@ -283,23 +304,20 @@ impl MagneticBearing {
     }
 
     /// Exact realization of `axis`'s loop from sensor displacement \[m\] to coil control current
-    /// \[A\], equal to H(s); see [`Controller::current_realization`] for the states. Couple it to
-    /// the rotor with the actuator force −k_x·u_a − k_i·i_c (module docs).
+    /// \[A\], equal to H(s); see [`Controller::current_realization`] for the states (0 to 5).
+    /// Couple it to the rotor with the actuator force −k_x·u_a − k_i·i_c (module docs).
     pub fn current_realization(&self, axis: Axis) -> StateSpace {
         self.controller(axis).current_realization()
     }
 
-    /// Exact collocated force realization of `axis` (A_c, B_c, C_c, D_c): displacement u \[m\]
-    /// to force on the rotor \[N\], with C_c (sI − A_c)⁻¹ B_c + D_c = −Z(s) = −k_x − k_i·H(s).
-    /// A_c, B_c and the states are those of [`Controller::current_realization`];
-    /// C_c = −k_i·C and D_c = −k_x (> 0).
+    /// Exact collocated force realization of `axis` (A_c, B_c, C_c, D_c, D_v,c): displacement
+    /// u \[m\] to force on the rotor \[N\], with
+    /// C_c (sI − A_c)⁻¹ B_c + D_c + D_v,c·s = −Z(s) = −k_x − k_i·H(s). A_c, B_c and the states
+    /// are those of [`Controller::current_realization`] (C, D, D_v); C_c = −k_i·C,
+    /// D_c = −k_x − k_i·D and D_v,c = −k_i·D_v.
     pub fn force_realization(&self, axis: Axis) -> StateSpace {
-        let current = self.current_realization(axis);
-        StateSpace {
-            c: current.c * -self.k_i,
-            d: -self.k_x,
-            ..current
-        }
+        self.current_realization(axis)
+            .with_output(-self.k_i, -self.k_x)
     }
 
     /// Static stiffness k_x + k_i·H(0) \[N/m\] of `axis`; `None` if its controller has integral
@@ -385,7 +403,8 @@ fn non_finite(omega: f64) -> Error {
 }
 
 impl Support for MagneticBearing {
-    /// diag(K_x(ω), K_y(ω)) and diag(C_x(ω), C_y(ω)) of Eq. 11 (no cross-coupling).
+    /// diag(K_x(ω), K_y(ω)) and diag(C_x(ω), C_y(ω)) of Eq. 11 (no cross-coupling); at ω = 0
+    /// only if neither axis has integral action.
     fn coefficients(&self, omega: f64) -> Result<SupportCoefficients> {
         let x = self.equivalent_coefficients(Axis::X, omega)?;
         let y = self.equivalent_coefficients(Axis::Y, omega)?;
@@ -399,17 +418,14 @@ impl Support for MagneticBearing {
         true
     }
 
-    /// The current realization of each axis with force output −k_i·i_c (D = 0); the analysis
-    /// adds −k_x·u_a through [`Support::actuator_stiffness`].
+    /// The current realization of each axis with force output −k_i·i_c (C, D, D_v times
+    /// −k_i; 0 to 5 states, none for the ideal PD loop); the analysis adds −k_x·u_a through
+    /// [`Support::actuator_stiffness`].
     fn dynamics(&self) -> Option<[super::AxisDynamics; 2]> {
         Some(Axis::BOTH.map(|axis| {
-            let r = self.current_realization(axis);
-            super::AxisDynamics {
-                a: nalgebra::DMatrix::from_fn(5, 5, |i, j| r.a[(i, j)]),
-                b: nalgebra::DVector::from_fn(5, |i, _| r.b[i]),
-                c: nalgebra::RowDVector::from_fn(5, |_, j| -self.k_i * r.c[j]),
-                d: 0.0,
-            }
+            self.current_realization(axis)
+                .with_output(-self.k_i, 0.0)
+                .into()
         }))
     }
 
