@@ -398,7 +398,7 @@ impl<'a> Modal<'a> {
                         hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
                     });
                 }
-                Backend::Dense(Box::new(LateralSystem::new(matrices, self.memory_limit)?))
+                Backend::Dense(Box::new(LateralSystem::new(matrices)?))
             }
             EigenSolver::Auto | EigenSolver::ShiftInvert => {
                 Backend::ShiftInvert(Box::new(matrices))

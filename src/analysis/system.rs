@@ -53,7 +53,7 @@ pub(crate) struct DynamicAxis {
 impl DynamicAxis {
     /// Number of internal states.
     pub fn n_states(&self) -> usize {
-        self.dynamics.a.nrows()
+        self.dynamics.n_states()
     }
 
     /// The response `(s I − A)⁻¹ B` of the internal states to a unit sensor displacement at
@@ -61,6 +61,9 @@ impl DynamicAxis {
     pub fn state_response(&self, s: Complex64) -> Option<nalgebra::DVector<Complex64>> {
         let d = &self.dynamics;
         let ns = self.n_states();
+        if ns == 0 {
+            return Some(nalgebra::DVector::zeros(0));
+        }
         let m = nalgebra::DMatrix::from_fn(ns, ns, |i, j| {
             let diagonal = if i == j { s } else { Complex64::new(0.0, 0.0) };
             diagonal - d.a[(i, j)]
@@ -253,23 +256,13 @@ pub(crate) struct LateralSystem {
 }
 
 impl LateralSystem {
-    /// Prepares the dense products of `matrices`.
+    /// Prepares the dense products of `matrices` (the caller has checked the memory they need,
+    /// [`dense_memory`]).
     ///
     /// # Errors
-    /// [`Error::TooLarge`] if the dense solver would need more than `memory_limit` bytes, or
-    /// a mass matrix that is not positive definite.
-    pub fn new(matrices: FreeMatrices, memory_limit: f64) -> Result<Self> {
+    /// A mass matrix that is not positive definite.
+    pub fn new(matrices: FreeMatrices) -> Result<Self> {
         let n = matrices.n();
-        let bytes = dense_memory(n, 0);
-        if bytes > memory_limit {
-            return Err(Error::TooLarge {
-                what: "dense eigensolver",
-                size: n,
-                bytes,
-                limit: memory_limit,
-                hint: "use EigenSolver::Auto or EigenSolver::ShiftInvert for the lowest modes",
-            });
-        }
         let m = matrices.m.to_dense();
         let llt = m.llt(Side::Lower).map_err(|_| Error::Numerical {
             what: "mass matrix",
@@ -305,7 +298,8 @@ impl LateralSystem {
     /// ⎣ B_z L_sᵀ         0               A_z      ⎦
     /// ```
     ///
-    /// For the eigensolver, [`LateralSystem::frequency_scaled_state_matrix`] is better
+    /// (`K_s`, `C_s` include the feedthroughs of the supports with internal dynamics, as −D
+    /// and −D_v.) For the eigensolver, [`LateralSystem::frequency_scaled_state_matrix`] is better
     /// conditioned.
     pub fn state_matrix(&self, speed: f64, terms: &SupportTerms) -> Mat<f64> {
         let n = self.n();
@@ -422,11 +416,14 @@ pub(crate) fn support_terms(
                 let k = s.stiffness_entries(&s.support.actuator_stiffness(), [true; 2]);
                 terms.stiffness.extend(k.into_iter().filter_map(on_free));
                 for (dof, dynamics) in [Dof::X, Dof::Y].into_iter().zip(axes) {
+                    dynamics.validate()?;
                     let actuator = free.local_index(dof.global(s.node));
                     let sensor = free.local_index(dof.global(s.sensor_node));
                     if let (Some(a), Some(se)) = (actuator, sensor) {
-                        // f = C z + D u_s: the feedthrough is a (negative) stiffness.
+                        // f = C z + D u_s + D_v u̇_s: the feedthroughs are a (negative)
+                        // stiffness and damping.
                         terms.stiffness.push((a, se, -dynamics.d));
+                        terms.damping.push((a, se, -dynamics.d_velocity));
                     }
                     terms.dynamics.push(DynamicAxis {
                         actuator,
