@@ -12,6 +12,7 @@ mod elements;
 mod harmonic;
 mod loads;
 mod modal;
+mod modal_trust;
 #[cfg(feature = "serde")]
 mod model_file;
 mod newmark;

@@ -13,13 +13,14 @@
 //! rigid-body zeros, fast controller poles; |Im λ| ≤ [`REAL_ROOT_TOLERANCE`]·|λ|) are listed
 //! separately so that they never pass for low-frequency modes.
 //!
-//! **Eigensolvers** ([`EigenSolver`]). The dense solver works on the state matrix in scaled
-//! states `[W q, q̇, z]` (`W` a frequency per DOF), balanced over *all* states (Parlett–Reinsch,
-//! as LAPACK's `gebal`), which keeps the low eigenvalues of fine meshes and of badly scaled
-//! models (cond(M) ~ 1e11) accurate; it gives every eigenvalue. The shift-invert solver
-//! (`partial.rs`) gives the eigenvalues nearest zero from sparse factors only, exact support
-//! dynamics included; [`EigenSolver::Auto`], the default, takes the dense solver up to
-//! [`AUTO_DENSE_LIMIT`] states and the shift-invert one above.
+//! **Eigensolvers** ([`EigenSolver`]). Both work on the shift-inverted first-order pencil of
+//! Eq. 17, `T = (Â − σE)⁻¹E` (eigenvalues 1/(λ − σ), `partial.rs`), applied through sparse
+//! factors and never through M⁻¹. The dense solver forms `T`, balances it over all states
+//! (Parlett–Reinsch, as LAPACK's `gebal`) and takes every eigenvalue, each accurate relative to
+//! itself even on badly scaled models (cond(M) ~ 1e11) and fine meshes; the shift-invert solver
+//! finds the eigenvalues nearest zero by an Arnoldi iteration. Exact support dynamics enter
+//! both. [`EigenSolver::Auto`], the default, takes the dense solver up to [`AUTO_DENSE_LIMIT`]
+//! states and the shift-invert one above.
 //!
 //! **Trust.** Every eigenpair carries its backward error ([`Mode::residual`]), measured on
 //! Eq. 17 itself from the sparse matrices (not from the scaled or inverted operator the solver
@@ -39,10 +40,7 @@
 //!
 //! **Frequency-dependent supports** (errata E6) follow a [`SupportPolicy`].
 
-use super::axisymmetric::Pairing;
-use super::system::{
-    FreeMatrices, LateralSystem, SupportEvaluation, SupportTerms, dense_memory, support_terms,
-};
+use super::system::{FreeMatrices, SupportEvaluation, SupportTerms, dense_memory, support_terms};
 use crate::error::{Error, Result, finite, positive};
 use crate::model::{DOF_PER_NODE, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use faer::Mat;
@@ -386,28 +384,22 @@ impl<'a> Modal<'a> {
         }
         let matrices = FreeMatrices::new(self.rotor, self.damping)?;
         let solver = self.resolved_solver();
-        let backend = match solver {
-            EigenSolver::Dense => {
-                let bytes = dense_memory(matrices.n(), self.support_states());
-                if bytes > self.memory_limit {
-                    return Err(Error::TooLarge {
-                        what: "dense modal solver",
-                        size: matrices.n(),
-                        bytes,
-                        limit: self.memory_limit,
-                        hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
-                    });
-                }
-                Backend::Dense(Box::new(LateralSystem::new(matrices)?))
+        if solver == EigenSolver::Dense {
+            let bytes = dense_memory(matrices.n(), self.support_states());
+            if bytes > self.memory_limit {
+                return Err(Error::TooLarge {
+                    what: "dense modal solver",
+                    size: matrices.n(),
+                    bytes,
+                    limit: self.memory_limit,
+                    hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
+                });
             }
-            EigenSolver::Auto | EigenSolver::ShiftInvert => {
-                Backend::ShiftInvert(Box::new(matrices))
-            }
-        };
+        }
         Ok(PreparedModal {
             rotor: self.rotor,
             free: self.rotor.free_lateral_dofs(),
-            backend,
+            matrices,
             solver,
             config: self.clone(),
         })
@@ -431,25 +423,10 @@ impl<'a> Modal<'a> {
 pub struct PreparedModal<'a> {
     rotor: &'a Rotor,
     free: DofSelection,
-    backend: Backend,
+    matrices: FreeMatrices,
+    /// [`EigenSolver::Dense`] or [`EigenSolver::ShiftInvert`].
     solver: EigenSolver,
     config: Modal<'a>,
-}
-
-/// The eigensolver behind a prepared analysis.
-#[derive(Debug)]
-enum Backend {
-    Dense(Box<LateralSystem>),
-    ShiftInvert(Box<FreeMatrices>),
-}
-
-impl Backend {
-    fn matrices(&self) -> &FreeMatrices {
-        match self {
-            Backend::Dense(system) => &system.matrices,
-            Backend::ShiftInvert(matrices) => matrices,
-        }
-    }
 }
 
 /// Raw eigenpairs of one evaluation: eigenvalues and the displacement part of the
@@ -667,59 +644,21 @@ impl PreparedModal<'_> {
     /// Eigenpairs at one evaluation: all of them (dense), or the `count` nearest zero
     /// (shift-invert).
     fn eigenpairs(&self, speed: f64, terms: &SupportTerms, count: usize) -> Result<Eigenpairs> {
-        let system = match &self.backend {
-            Backend::Dense(system) => system,
-            Backend::ShiftInvert(matrices) => {
-                let (values, vectors) =
-                    matrices.lowest(speed, terms, count, self.config.memory_limit)?;
-                let complete = values.len() == 2 * matrices.n() + terms.n_states();
-                return Ok(Eigenpairs {
-                    values,
-                    vectors,
-                    complete,
-                });
-            }
-        };
-        let (mut a, w) = system.frequency_scaled_state_matrix(speed, terms);
-        let n = self.free.len();
-        // Axisymmetric rotors: the complex problem of half the size (axisymmetric.rs),
-        // balanced in its own coordinates so that the structure survives.
-        if let Some((pairing, mut h)) =
-            Pairing::new(&self.free, terms).and_then(|p| p.reduce(&a).map(|h| (p, h)))
-        {
-            let d = crate::linalg::balance(&mut h);
-            let eig = h.eigen().map_err(|e| Error::Numerical {
-                what: "complex state-space eigenproblem",
-                reason: format!("{e:?}"),
-            })?;
-            let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-            let u = eig.U();
-            let u = Mat::from_fn(u.nrows(), u.ncols(), |i, j| u[(i, j)] * d[i]);
-            let (values, mut vectors) = pairing.expand(&values, &u, n);
-            for j in 0..vectors.ncols() {
-                for (i, wi) in w.iter().enumerate() {
-                    vectors[(i, j)] /= wi;
-                }
-            }
+        let matrices = &self.matrices;
+        if self.solver == EigenSolver::Dense {
+            let (values, vectors) = matrices.all_eigenpairs(speed, terms)?;
             return Ok(Eigenpairs {
                 values,
                 vectors,
                 complete: true,
             });
         }
-        let d = crate::linalg::balance(&mut a);
-        let eig = a.eigen().map_err(|e| Error::Numerical {
-            what: "state-space eigenproblem",
-            reason: format!("{e:?}"),
-        })?;
-        let s = eig.S().column_vector();
-        let values: Vec<Complex64> = s.iter().copied().collect();
-        let u = eig.U();
-        let vectors = Mat::from_fn(n, values.len(), |i, j| u[(i, j)] * d[i] / w[i]);
+        let (values, vectors) = matrices.lowest(speed, terms, count, self.config.memory_limit)?;
+        let complete = values.len() == 2 * matrices.n() + terms.n_states();
         Ok(Eigenpairs {
             values,
             vectors,
-            complete: true,
+            complete,
         })
     }
 
@@ -733,7 +672,7 @@ impl PreparedModal<'_> {
         support_frequency: Option<f64>,
     ) -> (Vec<Mode>, Vec<RealRoot>) {
         let rotor = self.rotor;
-        let matrices = self.backend.matrices();
+        let matrices = &self.matrices;
         let mut modes = Vec::new();
         let mut roots = Vec::new();
         for (k, &lambda) in pairs.values.iter().enumerate() {

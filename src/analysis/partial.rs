@@ -36,6 +36,7 @@
 //! (faer's `matrix_free::eigen::partial_eigen` does the same job but, in faer 0.24, spends most
 //! of its time in a norm over its whole basis at every step: ~10× slower here.)
 
+use super::axisymmetric::Pairing;
 use super::system::{FreeMatrices, SupportTerms, add_product};
 use crate::error::{Error, Result};
 use crate::linalg::{SparseLu, ruiz_equilibrate};
@@ -55,13 +56,84 @@ trait Operator {
 }
 
 impl FreeMatrices {
+    /// `K' = K + K_s` and `D' = C + C_s − Ω G` on the free DOFs.
+    fn pencil_matrices(
+        &self,
+        speed: f64,
+        terms: &SupportTerms,
+    ) -> Result<(GlobalMatrix, GlobalMatrix)> {
+        let n = self.n();
+        let k = with_entries(&self.k, 1.0, &terms.stiffness, n)?;
+        let mut d = entries(&self.g, -speed);
+        d.extend(triplets(&terms.damping));
+        if let Some(c) = &self.c {
+            d.extend(entries(c, 1.0));
+        }
+        Ok((k, sparse_from_triplets(n, &d)?))
+    }
+
+    /// Every eigenvalue of the damped system at spin `speed` (supports as `terms`, internal
+    /// support states included) and the displacement part of the eigenvectors (free DOFs ×
+    /// all): the dense operator `T` of the module docs, formed column by column from the
+    /// sparse factors, balanced (Parlett–Reinsch) and decomposed by faer's QR algorithm;
+    /// axisymmetric rotors through the complex problem of half the size (axisymmetric.rs).
+    ///
+    /// Working on `T` rather than on `A = E⁻¹Â` gives each eigenvalue an error of about
+    /// ε|λ|/|λ_min| relative to itself instead of ε|λ_max|/|λ|: the low modes, the ones that
+    /// matter, keep their digits however wide the spectrum (a nearly massless shaft under a
+    /// heavy disk, cond(M) ~ 1e11, or a fine mesh), and no M⁻¹ is ever formed.
+    ///
+    /// # Errors
+    /// A singular shifted matrix at both shifts, an eigensolver failure.
+    pub fn all_eigenpairs(
+        &self,
+        speed: f64,
+        terms: &SupportTerms,
+    ) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
+        let n = self.n();
+        let (k, d) = self.pencil_matrices(speed, terms)?;
+        let omega = typical_frequency(&k, &self.m);
+        let states = StateScaling::new(terms, omega);
+        let op = shifted(|shift| PencilOperator::new(self, terms, &k, &d, &states, omega, shift))?;
+        let mut t = dense_operator(&op);
+        let (mu, vectors) =
+            match Pairing::new(&self.free, terms).and_then(|p| p.reduce(&t).map(|h| (p, h))) {
+                Some((pairing, mut h)) => {
+                    let scale = crate::linalg::balance(&mut h);
+                    let eig = h.eigen().map_err(|e| Error::Numerical {
+                        what: "complex state-space eigenproblem",
+                        reason: format!("{e:?}"),
+                    })?;
+                    let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
+                    let u = eig.U();
+                    let u = Mat::from_fn(u.nrows(), u.ncols(), |i, j| u[(i, j)] * scale[i]);
+                    pairing.expand(&values, &u, n)
+                }
+                None => {
+                    let scale = crate::linalg::balance(&mut t);
+                    let eig = t.eigen().map_err(|e| Error::Numerical {
+                        what: "state-space eigenproblem",
+                        reason: format!("{e:?}"),
+                    })?;
+                    let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
+                    let u = eig.U();
+                    let vectors = Mat::from_fn(n, values.len(), |i, j| u[(i, j)] * scale[i]);
+                    (values, vectors)
+                }
+            };
+        let mut lambda: Vec<Complex64> = mu.iter().map(|m| op.sigma + 1.0 / m).collect();
+        let mut shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)] / omega);
+        self.refine_poor_pairs(speed, terms, (&k, &d), &mut lambda, &mut shapes);
+        Ok((lambda, shapes))
+    }
+
     /// The `count` eigenvalues nearest zero of the damped system at spin `speed` (supports as
     /// `terms`, internal support states included) and the displacement part of their
-    /// eigenvectors (free DOFs × count).
+    /// eigenvectors (free DOFs × count), by the Arnoldi iteration on `T`.
     ///
     /// # Errors
     /// A singular shifted matrix at both shifts, [`Error::TooLarge`] if the Arnoldi basis
-    /// would exceed `memory_limit` bytes \[bytes\], an eigensolver failure.
+    /// would exceed `memory_limit` \[bytes\], an eigensolver failure.
     pub fn lowest(
         &self,
         speed: f64,
@@ -70,19 +142,13 @@ impl FreeMatrices {
         memory_limit: f64,
     ) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
         let n = self.n();
-        let k = with_entries(&self.k, 1.0, &terms.stiffness, n)?;
-        let mut d = entries(&self.g, -speed);
-        d.extend(triplets(&terms.damping));
-        if let Some(c) = &self.c {
-            d.extend(entries(c, 1.0));
-        }
-        let d = sparse_from_triplets(n, &d)?;
+        let (k, d) = self.pencil_matrices(speed, terms)?;
         // The scale ω_s of the displacements is best near the wanted |λ|: a first pass at the
         // model's typical frequency, a second at the geometric mean of what it found if that
         // is more than a factor of 10 away.
         let mut omega = typical_frequency(&k, &self.m);
         let mut passes = 0;
-        let (lambda, vectors) = loop {
+        let (mut lambda, vectors) = loop {
             let states = StateScaling::new(terms, omega);
             let op =
                 shifted(|shift| PencilOperator::new(self, terms, &k, &d, &states, omega, shift))?;
@@ -90,32 +156,44 @@ impl FreeMatrices {
             let lambda: Vec<Complex64> = mu.iter().map(|m| op.sigma + 1.0 / m).collect();
             passes += 1;
             let size = geometric_mean(lambda.iter().map(|l| l.norm()));
-            if passes == 2 || !(size > 0.1 * omega && size < 10.0 * omega) && size > 0.0 {
-                if passes == 2 || !size.is_finite() {
-                    break (lambda, vectors);
-                }
+            let off = !(size > 0.1 * omega && size < 10.0 * omega);
+            if passes == 1 && off && size.is_finite() && size > 0.0 {
                 omega = size;
                 continue;
             }
             break (lambda, vectors);
         };
         let mut shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)] / omega);
-        let mut lambda = lambda;
-        // Pairs the Arnoldi basis resolved poorly (far from the shift, or in a cluster) get a
-        // few steps of inverse iteration at their own eigenvalue.
+        self.refine_poor_pairs(speed, terms, (&k, &d), &mut lambda, &mut shapes);
+        Ok((lambda, shapes))
+    }
+
+    /// Pairs the solver resolved poorly (backward error above [`REFINE_ABOVE`]: far from the
+    /// shift, or in a cluster) get a few steps of inverse iteration at their own eigenvalue; a
+    /// refined pair is kept if its backward error is smaller and it stayed closer to where it
+    /// was than to any other distinct eigenvalue.
+    fn refine_poor_pairs(
+        &self,
+        speed: f64,
+        terms: &SupportTerms,
+        (k, d): (&GlobalMatrix, &GlobalMatrix),
+        lambda: &mut [Complex64],
+        shapes: &mut Mat<Complex64>,
+    ) {
+        let n = self.n();
         for j in 0..lambda.len() {
             let q: Vec<Complex64> = (0..n).map(|i| shapes[(i, j)]).collect();
             let before = self.residual(speed, terms, lambda[j], &q);
             if before <= REFINE_ABOVE {
                 continue;
             }
+            // Distance to the nearest distinct eigenvalue (a degenerate partner is the same).
             let gap = lambda
                 .iter()
-                .enumerate()
-                .filter(|&(i, _)| i != j)
-                .map(|(_, l)| (l - lambda[j]).norm())
+                .map(|l| (l - lambda[j]).norm())
+                .filter(|&g| g > 1e-8 * lambda[j].norm())
                 .fold(f64::INFINITY, f64::min);
-            if let Some((l, q)) = self.refine(terms, &k, &d, lambda[j], &q) {
+            if let Some((l, q)) = self.refine(terms, k, d, lambda[j], &q) {
                 let after = self.residual(speed, terms, l, &q);
                 if after < before && (l - lambda[j]).norm() < 0.5 * gap {
                     lambda[j] = l;
@@ -125,7 +203,6 @@ impl FreeMatrices {
                 }
             }
         }
-        Ok((lambda, shapes))
     }
 
     /// Inverse iteration on the pencil at the fixed complex shift σ = `lambda`, from the
@@ -224,22 +301,37 @@ impl FreeMatrices {
     }
 
     /// The `count` lowest eigenvalues ω² of `K_sym φ = ω² M φ`, with `k_sym` the symmetric
-    /// stiffness including supports (free DOFs), and their real eigenvectors.
+    /// stiffness including supports (free DOFs), and their real eigenvectors, by the Arnoldi
+    /// iteration on `T = (K − σM)⁻¹ M`; `count = None`: all of them, from the dense `T`
+    /// (balanced, faer's QR algorithm), each ω² accurate relative to itself.
     ///
     /// # Errors
     /// As [`FreeMatrices::lowest`].
-    pub fn lowest_undamped(
+    pub fn undamped(
         &self,
         k_sym: &GlobalMatrix,
-        count: usize,
+        count: Option<usize>,
         memory_limit: f64,
     ) -> Result<(Vec<f64>, Mat<f64>)> {
+        let n = self.n();
         let omega = typical_frequency(k_sym, &self.m);
         let op = shifted(|shift| SymmetricOperator::new(k_sym, &self.m, shift * omega * omega))?;
-        let n = self.n();
-        let (mu, vectors) = arnoldi(&op, count, n, memory_limit)?;
+        let (mu, vectors) = match count {
+            Some(count) => arnoldi(&op, count, n, memory_limit)?,
+            None => {
+                let mut t = dense_operator(&op);
+                let scale = crate::linalg::balance(&mut t);
+                let eig = t.eigen().map_err(|e| Error::Numerical {
+                    what: "undamped eigenproblem",
+                    reason: format!("{e:?}"),
+                })?;
+                let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
+                let u = eig.U();
+                (values, Mat::from_fn(n, n, |i, j| u[(i, j)] * scale[i]))
+            }
+        };
         let values = mu.iter().map(|m| op.sigma + 1.0 / m.re).collect();
-        // Ritz vectors of a real eigenvalue are real up to a phase: rotate it out.
+        // Eigenvectors of a real eigenvalue are real up to a phase: rotate it out.
         let mut real = Mat::<f64>::zeros(n, vectors.ncols());
         for j in 0..vectors.ncols() {
             let pivot = (0..n)
@@ -257,6 +349,22 @@ impl FreeMatrices {
         }
         Ok((values, real))
     }
+}
+
+/// The dense matrix of an operator, column by column.
+fn dense_operator(op: &impl Operator) -> Mat<f64> {
+    let dim = op.dim();
+    let mut t = Mat::<f64>::zeros(dim, dim);
+    let (mut unit, mut column) = (vec![0.0; dim], vec![0.0; dim]);
+    for j in 0..dim {
+        unit[j] = 1.0;
+        op.apply(&mut column, &unit);
+        unit[j] = 0.0;
+        for (i, &v) in column.iter().enumerate() {
+            t[(i, j)] = v;
+        }
+    }
+    t
 }
 
 /// The operator at shift σ = 0, or at the fallback `−10⁻³` (in units of the model's frequency,

@@ -7,16 +7,13 @@
 //! ```
 //!
 //! with structural `M`, `K`, `G`, an optional extra damping `C` (e.g. Rayleigh), and the support
-//! matrices `K_s`, `C_s` evaluated at the frequency each support is given. [`FreeMatrices`]
-//! holds the sparse structural matrices (and measures the backward error of an eigenpair);
-//! the dense solver's [`LateralSystem`] forms the products `M⁻¹K`, `M⁻¹G`, `M⁻¹C` once;
-//! supports touch few DOFs, so their contribution is added column by column at each
-//! evaluation.
+//! matrices `K_s`, `C_s` evaluated at the frequency each support is given, and the internal
+//! states of supports treated exactly ([`SupportTerms`]). [`FreeMatrices`] holds the sparse
+//! structural matrices, from which both eigensolvers (`partial.rs`) work, and measures the
+//! backward error of an eigenpair.
 
 use crate::error::{Error, Result};
 use crate::model::{Dof, DofSelection, GlobalMatrix, Rotor, SupportAt};
-use faer::linalg::solvers::DenseSolveCore;
-use faer::{Mat, Side};
 use num_complex::Complex64;
 
 /// How one support enters an evaluation of the system.
@@ -232,156 +229,12 @@ fn frobenius(a: &GlobalMatrix) -> f64 {
         .sqrt()
 }
 
-/// Bytes the dense solver needs for `n` free DOFs and `states` support states: four n×n
-/// products, the real state matrix, its complex eigenvectors and faer's workspace (about three
-/// more real matrices of the state size).
+/// Bytes the dense solver needs for `n` free DOFs and `states` support states: the real
+/// operator of the state size, its complex eigenvectors and faer's workspace (about three more
+/// real matrices of the state size).
 pub(crate) fn dense_memory(n: usize, states: usize) -> f64 {
     let dim = (2 * n + states) as f64;
-    let n = n as f64;
-    8.0 * (4.0 * n * n + 4.0 * dim * dim) + 16.0 * dim * dim
-}
-
-/// The dense free lateral system with the structural products precomputed.
-#[derive(Debug)]
-pub(crate) struct LateralSystem {
-    pub matrices: FreeMatrices,
-    /// M⁻¹.
-    pub minv: Mat<f64>,
-    /// M⁻¹ K (structural).
-    pub minv_k: Mat<f64>,
-    /// M⁻¹ G.
-    pub minv_g: Mat<f64>,
-    /// M⁻¹ C (extra damping; zero without).
-    pub minv_c: Mat<f64>,
-}
-
-impl LateralSystem {
-    /// Prepares the dense products of `matrices` (the caller has checked the memory they need,
-    /// [`dense_memory`]).
-    ///
-    /// # Errors
-    /// A mass matrix that is not positive definite.
-    pub fn new(matrices: FreeMatrices) -> Result<Self> {
-        let n = matrices.n();
-        let m = matrices.m.to_dense();
-        let llt = m.llt(Side::Lower).map_err(|_| Error::Numerical {
-            what: "mass matrix",
-            reason: "not positive definite on the free lateral DOFs".into(),
-        })?;
-        let minv = llt.inverse();
-        let minv_k = &minv * matrices.k.to_dense();
-        let minv_g = &minv * matrices.g.to_dense();
-        let minv_c = match &matrices.c {
-            Some(c) => &minv * c.to_dense(),
-            None => Mat::zeros(n, n),
-        };
-        Ok(Self {
-            matrices,
-            minv,
-            minv_k,
-            minv_g,
-            minv_c,
-        })
-    }
-
-    /// Number of free lateral DOFs.
-    pub fn n(&self) -> usize {
-        self.matrices.n()
-    }
-
-    /// The first-order state matrix of Eq. 17 at spin `speed` with the given support terms,
-    /// states `[q, q̇, z]`:
-    ///
-    /// ```text
-    /// ⎡ 0                I               0        ⎤
-    /// ⎢ −M⁻¹(K + K_s)   −M⁻¹(C + C_s − ΩG)   M⁻¹ L_a C_z ⎥
-    /// ⎣ B_z L_sᵀ         0               A_z      ⎦
-    /// ```
-    ///
-    /// (`K_s`, `C_s` include the feedthroughs of the supports with internal dynamics, as −D
-    /// and −D_v.) For the eigensolver, [`LateralSystem::frequency_scaled_state_matrix`] is better
-    /// conditioned.
-    pub fn state_matrix(&self, speed: f64, terms: &SupportTerms) -> Mat<f64> {
-        let n = self.n();
-        let dim = 2 * n + terms.n_states();
-        let mut a = Mat::<f64>::zeros(dim, dim);
-        for i in 0..n {
-            a[(i, n + i)] = 1.0;
-        }
-        for j in 0..n {
-            for i in 0..n {
-                a[(n + i, j)] = -self.minv_k[(i, j)];
-                a[(n + i, n + j)] = -self.minv_c[(i, j)] + speed * self.minv_g[(i, j)];
-            }
-        }
-        for &(r, c, v) in &terms.stiffness {
-            for i in 0..n {
-                a[(n + i, c)] -= self.minv[(i, r)] * v;
-            }
-        }
-        for &(r, c, v) in &terms.damping {
-            for i in 0..n {
-                a[(n + i, n + c)] -= self.minv[(i, r)] * v;
-            }
-        }
-        let mut offset = 2 * n;
-        for axis in &terms.dynamics {
-            let d = &axis.dynamics;
-            let ns = axis.n_states();
-            for i in 0..ns {
-                for j in 0..ns {
-                    a[(offset + i, offset + j)] = d.a[(i, j)];
-                }
-                if let Some(s) = axis.sensor {
-                    a[(offset + i, s)] += d.b[i];
-                }
-            }
-            if let Some(act) = axis.actuator {
-                for j in 0..ns {
-                    for i in 0..n {
-                        a[(n + i, offset + j)] += self.minv[(i, act)] * d.c[j];
-                    }
-                }
-            }
-            offset += ns;
-        }
-        a
-    }
-
-    /// The state matrix in the scaled states `[W q, q̇, z]`, returned with the scale `w` of
-    /// the displacement states (an eigenvector `y` of the scaled matrix has `q_i = y_i / w_i`).
-    ///
-    /// `W = diag(w_i)`, `w_i = √|(M⁻¹K)_ii|` (a frequency per DOF), turns the undamped block
-    /// `[0, I; −M⁻¹K, 0]` into `[0, W; −M⁻¹K W⁻¹, 0]`, whose entries are frequencies rather
-    /// than their squares. The eigensolver balances the result over all states
-    /// ([`crate::linalg::balance`]) before it factors it.
-    pub fn frequency_scaled_state_matrix(
-        &self,
-        speed: f64,
-        terms: &SupportTerms,
-    ) -> (Mat<f64>, Vec<f64>) {
-        let n = self.n();
-        let mut a = self.state_matrix(speed, terms);
-        let dim = a.nrows();
-        let w: Vec<f64> = (0..n)
-            .map(|i| {
-                let v = (-a[(n + i, i)]).abs().sqrt();
-                if v.is_finite() && v > 0.0 { v } else { 1.0 }
-            })
-            .collect();
-        // W A W⁻¹ on the q block: row i of the q block times w_i, column j over w_j.
-        for j in 0..dim {
-            for (i, wi) in w.iter().enumerate() {
-                a[(i, j)] *= wi;
-            }
-        }
-        for (j, wj) in w.iter().enumerate() {
-            for i in 0..dim {
-                a[(i, j)] /= wj;
-            }
-        }
-        (a, w)
-    }
+    8.0 * 4.0 * dim * dim + 16.0 * dim * dim
 }
 
 /// Evaluates every support of `rotor` with `how(support)`, on the DOFs of `free`.

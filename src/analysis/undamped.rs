@@ -1,9 +1,10 @@
 //! Undamped, non-rotating modal analysis: `K φ = ω² M φ` on the free lateral DOFs.
 //!
-//! Small models take the dense solver: the symmetric problem is reduced with the Cholesky factor
-//! `M = L Lᵀ` to the standard symmetric eigenproblem `L⁻¹ K L⁻ᵀ v = ω² v`, `φ = L⁻ᵀ v`; large
-//! ones the shift-invert Arnoldi iteration on `(K − σM)⁻¹ M` with sparse factors (see
-//! [`EigenSolver`](crate::EigenSolver)). Mode shapes are mass-normalized (`φᵀ M φ = 1`). Supports enter with their stiffness at a chosen frequency;
+//! Both solvers work on the flexibility form `(K − σM)⁻¹ M φ = φ/(ω² − σ)` with sparse factors
+//! (σ = 0 unless K is singular): small models take all its eigenvalues from the dense matrix,
+//! large ones the lowest by the Arnoldi iteration (see [`EigenSolver`](crate::EigenSolver)).
+//! Either way each ω² is accurate relative to itself, however wide the spectrum of a fine
+//! mesh. Mode shapes are mass-normalized (`φᵀ M φ = 1`). Supports enter with their stiffness at a chosen frequency;
 //! only the symmetric part of K is used (the skew part of cross-coupled or non-collocated
 //! supports is circulatory: it does no work over a cycle of a real mode; use
 //! [`Modal`](crate::Modal) for its effect). These frequencies feed the Rayleigh damping of
@@ -15,7 +16,6 @@ use crate::error::{Error, Result, non_negative, positive};
 use crate::model::dof::sparse_from_triplets;
 use crate::model::{DofSelection, GlobalMatrix, Rotor};
 use faer::sparse::Triplet;
-use faer::{Mat, Side};
 
 /// One undamped mode.
 #[derive(Debug, Clone, PartialEq)]
@@ -136,9 +136,9 @@ impl<'a> UndampedModal<'a> {
                     hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
                 });
             }
-            dense_modes(&k, &matrices.m)?
+            matrices.undamped(&k, None, self.memory_limit)?
         } else {
-            matrices.lowest_undamped(&k, self.modes.min(n), self.memory_limit)?
+            matrices.undamped(&k, Some(self.modes.min(n)), self.memory_limit)?
         };
         let mut order: Vec<usize> = (0..values.len()).collect();
         order.sort_by(|&x, &y| values[x].total_cmp(&values[y]));
@@ -192,47 +192,4 @@ impl<'a> UndampedModal<'a> {
         }
         free.restrict_matrix(&sparse_from_triplets(rotor.n_dofs(), &triplets)?)
     }
-}
-
-/// Every eigenpair (ω², φ) of `K φ = ω² M φ`, dense.
-///
-/// The problem is reduced with the Cholesky factor `M = L Lᵀ` to the standard symmetric
-/// eigenproblem `L⁻¹ K L⁻ᵀ v = ω² v`, `φ = L⁻ᵀ v`, after a Jacobi scaling
-/// `S = diag(M_ii^{-1/2})` (translations and rotations differ by orders of magnitude, and the
-/// reduction would otherwise lose the low frequencies).
-fn dense_modes(k: &GlobalMatrix, m: &GlobalMatrix) -> Result<(Vec<f64>, Mat<f64>)> {
-    let (k, m) = (k.to_dense(), m.to_dense());
-    let n = m.nrows();
-    let scale: Vec<f64> = (0..n)
-        .map(|i| 1.0 / m[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE))
-        .collect();
-    let m = Mat::from_fn(n, n, |i, j| scale[i] * m[(i, j)] * scale[j]);
-    let k = Mat::from_fn(n, n, |i, j| scale[i] * k[(i, j)] * scale[j]);
-    let llt = m.llt(Side::Lower).map_err(|_| Error::Numerical {
-        what: "mass matrix",
-        reason: "not positive definite on the free lateral DOFs".into(),
-    })?;
-    // A = L⁻¹ K L⁻ᵀ, symmetric.
-    let mut l_inv = Mat::<f64>::zeros(n, n);
-    faer::linalg::triangular_inverse::invert_lower_triangular(
-        l_inv.as_mut(),
-        llt.L(),
-        faer::Par::Seq,
-    );
-    let a = &l_inv * &k * l_inv.transpose();
-    let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
-    // The general eigensolver, not `self_adjoint_eigen`: faer 0.24's symmetric solver loses
-    // accuracy (~1e-11 ‖A‖) on the exactly degenerate x/y pairs of isotropic rotors.
-    let eig = a.eigen().map_err(|e| Error::Numerical {
-        what: "undamped eigenproblem",
-        reason: format!("{e:?}"),
-    })?;
-    let s = eig.S().column_vector();
-    let u = eig.U();
-    let values = (0..n).map(|j| s[j].re).collect();
-    // φ = S L⁻ᵀ v (normalized by the caller).
-    let vectors = Mat::from_fn(n, n, |i, j| {
-        scale[i] * (i..n).map(|r| l_inv[(r, i)] * u[(r, j)].re).sum::<f64>()
-    });
-    Ok((values, vectors))
 }
