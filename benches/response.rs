@@ -1,12 +1,14 @@
-//! Response speed: the cost per frequency point of an unbalance sweep on the paper rotor, and
+//! Response speed: the cost per frequency point of an unbalance sweep and of a receptance
+//! sweep (non-synchronous, Ω = 838 rad/s fixed) on the paper rotor, and
 //! rotor time responses (`TimeResponse`) at 838 rad/s with Δt = 2π/(1024 Ω): the paper's
 //! frozen AMB coefficients (Newmark), the exact AMB closed loop (trapezoidal rule, 148 states),
 //! and a 400-element rotor to show the cost per step growing linearly with the DOFs.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use rotordyn::analysis::SupportDynamics;
+use rotordyn::analysis::{Excitation, SupportDynamics};
 use rotordyn::{
-    HarmonicResponse, MagneticBearing, Material, RotorBuilder, ShaftSegment, TimeResponse, paper,
+    Dof, FrequencyResponse, HarmonicResponse, MagneticBearing, Material, RotorBuilder,
+    ShaftSegment, TimeResponse, paper,
 };
 use std::hint::black_box;
 
@@ -18,6 +20,19 @@ fn bench(c: &mut Criterion) {
     c.bench_function("paper rotor unbalance sweep, 100 frequencies", |b| {
         b.iter(|| black_box(h.unbalance_sweep(&unbalance, &speeds).unwrap()))
     });
+    let mut response = FrequencyResponse::new(&rotor, 838.0).unwrap();
+    let input = Excitation::Dof {
+        node: paper::DISK_NODE,
+        dof: Dof::X,
+    };
+    let outputs: Vec<(usize, Dof)> = [paper::DISK_NODE, paper::AMB_NODES[0], paper::AMB_NODES[1]]
+        .into_iter()
+        .flat_map(|n| Dof::LATERAL.map(|d| (n, d)))
+        .collect();
+    c.bench_function(
+        "paper rotor receptance at 838 rad/s, 12 outputs, 100 frequencies",
+        |b| b.iter(|| black_box(response.receptance(input, &outputs, &speeds).unwrap())),
+    );
 
     const REVOLUTIONS: usize = 10;
     let steps = (REVOLUTIONS * 1024) as u64;

@@ -22,9 +22,10 @@ pub mod support;
 pub mod thermal;
 
 pub use analysis::{
-    Campbell, CampbellDiagram, EigenSolver, HarmonicResponse, Modal, ModalSolution, Mode,
-    NodalLoad, StaticSolution, StaticSupportModel, Statics, SupportDynamics, SupportPolicy,
-    TimeHistory, TimeResponse, TransientStart, UndampedModal, UndampedMode, Whirl,
+    Campbell, CampbellDiagram, EigenSolver, Excitation, FrequencyResponse, HarmonicResponse, Modal,
+    ModalSolution, Mode, NodalLoad, Receptance, StaticSolution, StaticSupportModel, Statics,
+    SupportDynamics, SupportPolicy, TimeHistory, TimeResponse, TransientStart, UndampedModal,
+    UndampedMode, Whirl,
 };
 pub use damping::{RayleighBasis, RayleighDamping};
 pub use element::{BeamTheory, Disk, PointMass, ShaftElement};
@@ -41,6 +42,8 @@ pub use model::{
 };
 #[cfg(feature = "serde")]
 pub use model_file::ModelFile;
+/// Complex amplitudes (`num_complex::Complex64`): harmonic loads and responses, receptances.
+pub use num_complex::Complex64;
 pub use section::CircularSection;
 pub use support::{
     AxisDynamics, CoefficientTable, LinearBearing, MagneticBearing, StaticBehaviour, Support,

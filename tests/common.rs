@@ -51,6 +51,54 @@ pub fn rigid_rotor<S: rotordyn::Support + 'static>(
         .unwrap()
 }
 
+/// A rigid 12.8 kg rotor, 6.4 kg at each of two Table 1 magnetic bearings (Ib = 3 A) at nodes
+/// 0 and 4: stable in the exact closed loop (least damped mode ζ ≈ 0.09 at 4.9e3 rad/s), with a
+/// disk at node 2.
+pub fn amb_rotor() -> rotordyn::Rotor {
+    use rotordyn::{Disk, MagneticBearing, PointMass, RotorBuilder, ShaftSegment};
+    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
+    let amb = MagneticBearing::paper_table1(3.0).unwrap();
+    RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
+        .point_mass(0, PointMass::new(6.4))
+        .point_mass(4, PointMass::new(6.4))
+        .disk(2, Disk::new(1.0, 0.01, 0.02))
+        .support(0, amb.clone())
+        .support(4, amb)
+        .build()
+        .unwrap()
+}
+
+/// A 1.2 m shaft of 39 elements with a disk at node 20 on three bearings (nodes 0, 10, 39), the
+/// sensor of the first at the far end (node 39): its band is the whole matrix, so harmonic
+/// solves take the sparse LU.
+pub fn far_sensor_rotor() -> rotordyn::Rotor {
+    use rotordyn::{Disk, LinearBearing, RotorBuilder, ShaftSegment};
+    let steel = Material::paper_steel();
+    let bearing = || LinearBearing::isotropic(2e7, 800.0).unwrap();
+    RotorBuilder::new()
+        .shaft(ShaftSegment::solid(1.2, 0.05, &steel).with_elements(39))
+        .disk(20, Disk::new(8.0, 0.05, 0.1))
+        .support_with_sensor(0, 39, bearing())
+        .support(39, bearing())
+        .support(10, bearing())
+        .build()
+        .unwrap()
+}
+
+/// The free lateral DOFs of `rotor` and its structural K, M, G restricted to them, dense: the
+/// pieces of an independent dense harmonic solve.
+pub fn dense_structural(rotor: &rotordyn::Rotor) -> (rotordyn::DofSelection, [faer::Mat<f64>; 3]) {
+    let free = rotor.free_lateral_dofs();
+    let dense = |a: &rotordyn::GlobalMatrix| free.restrict_matrix(a).unwrap().to_dense();
+    let matrices = [
+        dense(&rotor.stiffness_matrix().unwrap()),
+        dense(&rotor.mass_matrix().unwrap()),
+        dense(&rotor.gyroscopic_matrix().unwrap()),
+    ];
+    (free, matrices)
+}
+
 /// A square sparse matrix of order `n` from `(row, column, value)` entries.
 pub fn sparse(n: usize, entries: &[(usize, usize, f64)]) -> rotordyn::GlobalMatrix {
     let t: Vec<_> = entries

@@ -1,6 +1,6 @@
 //! Steady-state harmonic response against closed forms and an independent frequency-domain solve.
 
-use crate::common::{assert_rel, rigid_rotor};
+use crate::common::{assert_rel, dense_structural, far_sensor_rotor, rigid_rotor};
 use num_complex::Complex64;
 use rotordyn::support::magnetic::Axis;
 use rotordyn::*;
@@ -59,13 +59,7 @@ fn magnetic_bearings_enter_with_their_exact_impedance() {
         .unbalance(&load, speed)
         .unwrap();
 
-    let free = rotor.free_lateral_dofs();
-    let dense = |a: &GlobalMatrix| free.restrict_matrix(a).unwrap().to_dense();
-    let (k, m, g) = (
-        dense(&rotor.stiffness_matrix().unwrap()),
-        dense(&rotor.mass_matrix().unwrap()),
-        dense(&rotor.gyroscopic_matrix().unwrap()),
-    );
+    let (free, [k, m, g]) = dense_structural(&rotor);
     let n = free.len();
     let jw = Complex64::new(0.0, speed);
     let mut a = nalgebra::DMatrix::from_fn(n, n, |i, j| {
@@ -120,16 +114,10 @@ fn invalid_harmonic_inputs_are_errors() {
 /// The free-DOF response `[K + K_s − Ω²M + jΩ(C_s − ΩG)] Q = F`, dense (nalgebra), as global
 /// amplitudes.
 fn dense_response(rotor: &Rotor, speed: f64, load: &[Complex64]) -> Vec<Complex64> {
-    let free = rotor.free_lateral_dofs();
+    let (free, [k, m, g]) = dense_structural(rotor);
     let dense = |a: &GlobalMatrix| free.restrict_matrix(a).unwrap().to_dense();
     let (ks, cs) = rotor.support_matrices(speed).unwrap();
-    let (k, m, g, ks, cs) = (
-        dense(&rotor.stiffness_matrix().unwrap()),
-        dense(&rotor.mass_matrix().unwrap()),
-        dense(&rotor.gyroscopic_matrix().unwrap()),
-        dense(&ks),
-        dense(&cs),
-    );
+    let (ks, cs) = (dense(&ks), dense(&cs));
     let n = free.len();
     let a = nalgebra::DMatrix::from_fn(n, n, |i, j| {
         Complex64::new(
@@ -174,16 +162,7 @@ fn paper_rotor_sweep_matches_a_dense_solve() {
 fn a_far_sensor_takes_the_sparse_lu_and_matches_a_dense_solve() {
     // The sensor of the left bearing at the right end couples the first and last nodes: the
     // band is the whole matrix, so the sparse LU (symbolic part reused) solves it.
-    let steel = Material::paper_steel();
-    let bearing = || LinearBearing::isotropic(2e7, 800.0).unwrap();
-    let rotor = RotorBuilder::new()
-        .shaft(ShaftSegment::solid(1.2, 0.05, &steel).with_elements(39))
-        .disk(20, Disk::new(8.0, 0.05, 0.1))
-        .support_with_sensor(0, 39, bearing())
-        .support(39, bearing())
-        .support(10, bearing())
-        .build()
-        .unwrap();
+    let rotor = far_sensor_rotor();
     let load = UnbalanceLoad::new(&rotor, vec![Unbalance::disk(20, 8.0, 1e-5, 0.0)]).unwrap();
     let mut h = HarmonicResponse::new(&rotor).unwrap();
     for w in [100.0, 700.0, 2000.0] {

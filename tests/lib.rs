@@ -8,6 +8,7 @@ mod campbell;
 mod cli;
 mod common;
 mod elements;
+mod frequency_response;
 mod harmonic;
 mod loads;
 mod modal;

@@ -1,6 +1,7 @@
 //! Rotor time responses at constant speed against the exact harmonic steady state, the two AMB
 //! treatments, the static part (errata E13) and the errors.
 
+use crate::common::amb_rotor;
 use num_complex::Complex64;
 use rotordyn::analysis::{SupportDynamics, TransientStart};
 use rotordyn::post::Window;
@@ -21,22 +22,6 @@ fn flexible_rotor() -> (Rotor, GlobalMatrix) {
     (rotor, c)
 }
 
-/// A rigid 12.8 kg rotor, 6.4 kg at each of two Table 1 magnetic bearings (Ib = 3 A): stable in
-/// the exact closed loop (least damped mode ζ ≈ 0.09 at 4.9e3 rad/s), with a disk at node 2.
-fn amb_rotor() -> Rotor {
-    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
-    let amb = MagneticBearing::paper_table1(3.0).unwrap();
-    RotorBuilder::new()
-        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
-        .point_mass(0, PointMass::new(6.4))
-        .point_mass(4, PointMass::new(6.4))
-        .disk(2, Disk::new(1.0, 0.01, 0.02))
-        .support(0, amb.clone())
-        .support(4, amb)
-        .build()
-        .unwrap()
-}
-
 /// The exact synchronous response to `unbalance` with the extra damping `c`.
 fn harmonic(
     rotor: &Rotor,
@@ -52,18 +37,31 @@ fn harmonic(
         .unwrap()
 }
 
+/// Largest deviation of the recorded `dof` at `node` from its static part plus
+/// `Re(Q e^{jΩt})` \[m or rad\].
+fn dof_deviation(h: &TimeHistory, q: &[Complex64], node: usize, dof: Dof) -> f64 {
+    let k = h.nodes.iter().position(|&n| n == node).unwrap();
+    let static_part = match dof {
+        Dof::X => h.static_displacement[k][0],
+        Dof::Y => h.static_displacement[k][1],
+        Dof::ThetaX => h.static_rotation[k][0],
+        _ => h.static_rotation[k][1],
+    };
+    let amplitude = q[dof.global(node)];
+    let samples = h.samples(node, dof).unwrap();
+    h.times
+        .iter()
+        .zip(samples)
+        .fold(0.0, |worst: f64, (&t, &v)| {
+            let e = Complex64::from_polar(1.0, h.speed * t);
+            worst.max((v - static_part - (amplitude * e).re).abs())
+        })
+}
+
 /// Largest deviation of the recorded (x, y) at `node` from `Re(Q e^{jΩt})`, relative to |Q_x|.
 fn deviation(h: &TimeHistory, q: &[Complex64], node: usize) -> f64 {
-    let k = h.nodes.iter().position(|&n| n == node).unwrap();
-    let (qx, qy) = (q[Dof::X.global(node)], q[Dof::Y.global(node)]);
-    let mut worst: f64 = 0.0;
-    for (i, &t) in h.times.iter().enumerate() {
-        let e = Complex64::from_polar(1.0, h.speed * t);
-        let dx = h.x[k][i] - h.static_displacement[k][0] - (qx * e).re;
-        let dy = h.y[k][i] - h.static_displacement[k][1] - (qy * e).re;
-        worst = worst.max(dx.abs()).max(dy.abs());
-    }
-    worst / qx.norm()
+    let worst = dof_deviation(h, q, node, Dof::X).max(dof_deviation(h, q, node, Dof::Y));
+    worst / q[Dof::X.global(node)].norm()
 }
 
 /// log2 of successive error ratios for halved time steps.
@@ -72,13 +70,15 @@ fn orders(errors: &[f64]) -> Vec<f64> {
 }
 
 /// The deviations from the harmonic solution `q` at `node` in the last of `revolutions` at
-/// `speed` for each number of steps per revolution, asserting the convergence order 2 ± 0.2.
-fn assert_second_order(
+/// `speed` for each number of steps per revolution, asserting the convergence order
+/// `order` ± 0.2.
+fn assert_order(
     response: TimeResponse<'_>,
     q: &[Complex64],
     node: usize,
     revolutions: f64,
     steps: [usize; 3],
+    order: f64,
 ) -> Vec<f64> {
     let errors: Vec<f64> = steps
         .iter()
@@ -96,22 +96,29 @@ fn assert_second_order(
         })
         .collect();
     for p in orders(&errors) {
-        assert!((p - 2.0).abs() < 0.2, "order {p} from errors {errors:?}");
+        assert!((p - order).abs() < 0.2, "order {p} from errors {errors:?}");
     }
     errors
+}
+
+/// The frozen response of `rotor` (damped by `c`) at 300 rad/s to a 1e-4 kg·m unbalance at
+/// node 3, and its harmonic solution.
+fn frozen_unbalance(rotor: &Rotor, c: GlobalMatrix) -> (TimeResponse<'_>, Vec<Complex64>) {
+    let speed = 300.0;
+    let unbalance = UnbalanceLoad::new(rotor, vec![Unbalance::disk(3, 10.0, 1e-5, 0.3)]).unwrap();
+    let q = harmonic(rotor, &c, &unbalance, speed);
+    let response = TimeResponse::new(rotor, speed)
+        .support_dynamics(SupportDynamics::Frozen)
+        .damping(c)
+        .unbalance(unbalance);
+    (response, q)
 }
 
 #[test]
 fn frozen_response_converges_to_the_harmonic_solution_at_second_order() {
     let (rotor, c) = flexible_rotor();
-    let speed = 300.0;
-    let unbalance = UnbalanceLoad::new(&rotor, vec![Unbalance::disk(3, 10.0, 1e-5, 0.3)]).unwrap();
-    let q = harmonic(&rotor, &c, &unbalance, speed);
-    let response = TimeResponse::new(&rotor, speed)
-        .support_dynamics(SupportDynamics::Frozen)
-        .damping(c)
-        .unbalance(unbalance);
-    let errors = assert_second_order(response, &q, 3, 60.0, [16, 32, 64]);
+    let (response, q) = frozen_unbalance(&rotor, c);
+    let errors = assert_order(response, &q, 3, 60.0, [16, 32, 64], 2.0);
     assert!(errors[2] < 2e-3, "{errors:?}");
 }
 
@@ -134,7 +141,7 @@ fn exact_closed_loop_response_converges_to_the_harmonic_solution_at_second_order
     let response = TimeResponse::new(&rotor, speed)
         .damping(c)
         .unbalance(unbalance);
-    assert_second_order(response, &q, 2, 40.0, [64, 128, 256]);
+    assert_order(response, &q, 2, 40.0, [64, 128, 256], 2.0);
 }
 
 #[test]
@@ -370,6 +377,63 @@ fn the_exact_paper_rotor_diverges_with_a_located_error() {
 }
 
 #[test]
+fn newmark_parameters_of_the_frozen_treatment() {
+    let (rotor, c) = flexible_rotor();
+    let (response, q) = frozen_unbalance(&rotor, c);
+    // γ = 1/2, β = 1/4 is the default, for both treatments (the trapezoidal rule is it).
+    for d in [SupportDynamics::Frozen, SupportDynamics::Exact] {
+        let short = response.clone().support_dynamics(d).revolutions(2.0);
+        let explicit = short.clone().newmark_parameters(0.5, 0.25).run().unwrap();
+        assert_eq!(explicit, short.run().unwrap());
+    }
+    // γ = 0.6, β = (γ + 1/2)²/4 (numerically dissipative, unconditionally stable) converges to
+    // the same steady state, at first order.
+    let dissipative = response.clone().newmark_parameters(0.6, 0.3025);
+    let errors = assert_order(dissipative, &q, 3, 60.0, [64, 128, 256], 1.0);
+    assert!(errors[2] < 2e-3, "{errors:?}");
+    // γ = 1/2, β = 0.3: still second order.
+    assert_order(
+        response.newmark_parameters(0.5, 0.3),
+        &q,
+        3,
+        60.0,
+        [16, 32, 64],
+        2.0,
+    );
+}
+
+#[test]
+fn rotation_histories_follow_the_harmonic_solution() {
+    let (rotor, c) = flexible_rotor();
+    let (response, q) = frozen_unbalance(&rotor, c);
+    let response = response
+        .start(TransientStart::SteadyState)
+        .revolutions(2.0)
+        .output_nodes(vec![1, 5, 6]);
+    let with = response.clone().record_rotations(true).run().unwrap();
+    let without = response.run().unwrap();
+    // The translations do not change; without rotations none are stored.
+    assert_eq!((&with.x, &with.y), (&without.x, &without.y));
+    assert_eq!(with.static_rotation, without.static_rotation);
+    assert!(without.theta_x.is_empty() && without.theta_y.is_empty());
+    assert!(without.samples(1, Dof::ThetaX).is_err());
+    for node in [1, 5, 6] {
+        for dof in [Dof::ThetaX, Dof::ThetaY] {
+            let e = dof_deviation(&with, &q, node, dof) / q[dof.global(node)].norm();
+            assert!(e < 2e-5, "{node} {dof:?}: {e}");
+        }
+    }
+    // The static part of the rotations is the statics' (gravity sags the shaft).
+    let statics = Statics::new(&rotor).solve().unwrap();
+    for (k, &node) in with.nodes.iter().enumerate() {
+        assert_eq!(with.static_rotation[k][0], statics.displacements[node][3]);
+        assert_eq!(with.static_rotation[k][1], statics.displacements[node][4]);
+    }
+    assert!(with.static_rotation[0][0].abs() > 1e-6);
+    assert!(with.samples(1, Dof::Z).is_err());
+}
+
+#[test]
 fn bad_input_is_a_named_error() {
     let (rotor, _) = flexible_rotor();
     let base = || TimeResponse::new(&rotor, 300.0).revolutions(1.0);
@@ -391,6 +455,17 @@ fn bad_input_is_a_named_error() {
     invalid(base().decimation(0), "decimation");
     invalid(TimeResponse::new(&rotor, 0.0), "speed");
     invalid(TimeResponse::new(&rotor, f64::NAN), "speed");
+    let frozen = || base().support_dynamics(SupportDynamics::Frozen);
+    invalid(frozen().newmark_parameters(0.4, 0.25), "Newmark gamma");
+    invalid(frozen().newmark_parameters(f64::NAN, 0.25), "Newmark gamma");
+    invalid(frozen().newmark_parameters(0.5, 1.0 / 6.0), "Newmark beta");
+    invalid(frozen().newmark_parameters(0.6, 0.29), "Newmark beta");
+    invalid(
+        frozen().newmark_parameters(0.5, f64::INFINITY),
+        "Newmark beta",
+    );
+    invalid(base().newmark_parameters(0.6, 0.3025), "Newmark parameters");
+    invalid(base().newmark_parameters(0.5, 0.3), "Newmark parameters");
     assert!(matches!(
         base().output_nodes(vec![0, 7]).run(),
         Err(Error::NodeOutOfRange { node: 7, .. })

@@ -1,16 +1,18 @@
 //! Steady-state harmonic response, exact for the linear model of Eq. 17.
 //!
-//! For a load `f(t) = Re(F e^{jΩt})` at spin Ω the steady state `q(t) = Re(Q e^{jΩt})` solves
+//! For a load `f(t) = Re(F e^{jωt})` at spin Ω the steady state `q(t) = Re(Q e^{jωt})` solves
 //!
 //! ```text
-//! [ K + K_s(Ω) − Ω² M + jΩ (C + C_s(Ω) − Ω G) ] Q = F
+//! [ K + K_s(ω) − ω² M + jω (C + C_s(ω) − Ω G) ] Q = F
 //! ```
 //!
-//! on the free lateral DOFs. The supports are evaluated at Ω, which is exact here: for
-//! synchronous motion the motion frequency is the spin (errata E6), and a magnetic bearing's
-//! impedance at jΩ is exactly `K_amb(Ω) + jΩ C_amb(Ω)` (the actuator/sensor split keeps
-//! non-collocated sensors exact). The steady state exists only if the system is stable — check
-//! with [`Modal`](crate::Modal) under the exact policy.
+//! on the free lateral DOFs ([`HarmonicResponse::solve_at`]). The supports are evaluated at the
+//! frequency ω of the motion (errata E6), which is exact: a magnetic bearing's impedance at jω
+//! is exactly `K_amb(ω) + jω C_amb(ω)` (the actuator/sensor split keeps non-collocated sensors
+//! exact). The synchronous response ([`HarmonicResponse::solve`], the unbalance response) is
+//! the case ω = Ω; receptances over a list of ω at fixed Ω are
+//! [`FrequencyResponse`](crate::FrequencyResponse). The steady state exists only if the system
+//! is stable — check with [`Modal`](crate::Modal) under the exact policy.
 //!
 //! All frequencies share one sparsity pattern, prepared once: a banded one (rotor matrices in
 //! node order) keeps K, M, G, C in the band layout and refills and refactors a complex banded
@@ -26,7 +28,8 @@ use faer::sparse::{SparseColMat, Triplet};
 use faer::{Col, c64};
 use num_complex::Complex64;
 
-/// Harmonic (synchronous) response analysis.
+/// Harmonic response analysis: synchronous ([`HarmonicResponse::solve`], unbalance responses)
+/// or at any excitation frequency ([`HarmonicResponse::solve_at`]).
 ///
 /// ```
 /// # use rotordyn::*;
@@ -104,13 +107,38 @@ impl<'a> HarmonicResponse<'a> {
     }
 
     /// The complex amplitudes `Q` (global numbering, constrained and axial DOFs zero) of the
-    /// steady response to the load amplitudes `load` (global numbering) at spin `speed` \[rad/s\].
+    /// steady response to the load amplitudes `load` (global numbering) at spin `speed` \[rad/s\]:
+    /// the synchronous case of [`HarmonicResponse::solve_at`] (frequency = spin).
     ///
     /// # Errors
     /// A load of the wrong length or with non-finite entries, support errors at `speed` (a
     /// magnetic bearing needs Ω > 0), or a singular dynamic stiffness (an undamped resonance).
     pub fn solve(&mut self, speed: f64, load: &[Complex64]) -> Result<Vec<Complex64>> {
-        finite("harmonic response: speed", speed)?;
+        self.solve_at(speed, speed, load)
+    }
+
+    /// The complex amplitudes `Q` (global numbering, constrained and axial DOFs zero) of the
+    /// steady response at spin `speed` Ω \[rad/s\] to the load `Re(F e^{jωt})` of amplitudes
+    /// `load` (global numbering) at the excitation `frequency` ω \[rad/s\]:
+    ///
+    /// ```text
+    /// [ K + K_s(ω) − ω² M + jω (C + C_s(ω) − Ω G) ] Q = F
+    /// ```
+    ///
+    /// with the supports at the motion frequency |ω| (errata E6). A negative ω is the complex
+    /// conjugate problem: the response to `conj(F)` at |ω|, conjugated. The prepared solver is
+    /// shared with [`HarmonicResponse::solve`]: one refill and factorization per call.
+    ///
+    /// # Errors
+    /// A non-finite speed or frequency, a load of the wrong length or with non-finite entries,
+    /// support errors at |ω| (a magnetic bearing needs ω ≠ 0), or a singular dynamic
+    /// stiffness (an undamped resonance).
+    pub fn solve_at(
+        &mut self,
+        speed: f64,
+        frequency: f64,
+        load: &[Complex64],
+    ) -> Result<Vec<Complex64>> {
         let n_dofs = self.rotor.n_dofs();
         if load.len() != n_dofs || load.iter().any(|f| !(f.re.is_finite() && f.im.is_finite())) {
             return Err(Error::InvalidParameter {
@@ -119,12 +147,35 @@ impl<'a> HarmonicResponse<'a> {
                 reason: "must have one finite complex amplitude per DOF",
             });
         }
+        let mut x = self.free.restrict_vector(load);
+        self.solve_free(speed, frequency, &mut x)?;
+        Ok(self.free.expand_vector(&x, n_dofs))
+    }
+
+    /// The free lateral DOFs on which [`HarmonicResponse::solve_free`] works.
+    pub(super) fn free(&self) -> &DofSelection {
+        &self.free
+    }
+
+    /// The rotor analysed.
+    pub(super) fn rotor(&self) -> &'a Rotor {
+        self.rotor
+    }
+
+    /// Solves `A(Ω, ω) Q = F` in place on the free DOFs: `x` holds `F` on entry and `Q` on
+    /// return. The banded path refills and refactors the prepared storage without allocating.
+    ///
+    /// # Errors
+    /// As [`HarmonicResponse::solve_at`] (not the load checks).
+    pub(super) fn solve_free(&mut self, speed: f64, frequency: f64, x: &mut [c64]) -> Result<()> {
+        finite("harmonic response: speed", speed)?;
+        finite("harmonic response: frequency", frequency)?;
         let singular = || Error::Singular {
             what: "dynamic stiffness of the harmonic response",
             condition: f64::INFINITY,
             hint: "an undamped resonance, or a rotor without enough supports",
         };
-        let mut x = self.free.restrict_vector(load);
+        let w = frequency;
         let solver = self.solver.take().unwrap_or_else(|| self.prepare());
         let solver = self.solver.insert(solver);
         match solver {
@@ -132,12 +183,12 @@ impl<'a> HarmonicResponse<'a> {
                 let BandSolver { k, m, g, c, lu } = &mut **band;
                 let values = k.iter().zip(m.iter()).zip(g.iter().zip(c.iter()));
                 for (a, ((&k, &m), (&g, &c))) in lu.values_mut().iter_mut().zip(values) {
-                    *a = c64::new(k - speed * speed * m, speed * (c - speed * g));
+                    *a = c64::new(k - w * w * m, w * (c - speed * g));
                 }
-                support_entries(self.rotor, &self.free, speed, |i, j, v| lu.add(i, j, v))?;
+                support_entries(self.rotor, &self.free, w, |i, j, v| lu.add(i, j, v))?;
                 lu.equilibrate();
                 lu.factor().map_err(|_| singular())?;
-                lu.solve_in_place(&mut x);
+                lu.solve_in_place(x);
             }
             Solver::Sparse(symbolic) => {
                 let a = dynamic_stiffness(
@@ -146,6 +197,7 @@ impl<'a> HarmonicResponse<'a> {
                     [&self.k, &self.m, &self.g],
                     self.c.as_ref(),
                     speed,
+                    w,
                 )?;
                 let symbolic = match symbolic {
                     Some(symbolic) => symbolic,
@@ -168,7 +220,7 @@ impl<'a> HarmonicResponse<'a> {
         if x.iter().any(|v| !(v.re.is_finite() && v.im.is_finite())) {
             return Err(singular());
         }
-        Ok(self.free.expand_vector(&x, n_dofs))
+        Ok(())
     }
 
     /// The steady response to an unbalance at spin `speed` \[rad/s\].
@@ -242,17 +294,18 @@ impl<'a> HarmonicResponse<'a> {
     }
 }
 
-/// Calls `emit(i, j, value)` for every support entry of the dynamic stiffness at spin `speed`
-/// on the free DOFs: `K_s(Ω)` and `jΩ C_s(Ω)`, zeros included (the pattern is fixed).
+/// Calls `emit(i, j, value)` for every support entry of the dynamic stiffness at the motion
+/// frequency `frequency` ω on the free DOFs: `K_s(|ω|)` and `jω C_s(|ω|)`, zeros included (the
+/// pattern is fixed).
 fn support_entries(
     rotor: &Rotor,
     free: &DofSelection,
-    speed: f64,
+    frequency: f64,
     mut emit: impl FnMut(usize, usize, c64),
 ) -> Result<()> {
-    let jw = c64::new(0.0, speed);
+    let jw = c64::new(0.0, frequency);
     for s in rotor.supports() {
-        let coef = s.support.coefficients(speed.abs())?;
+        let coef = s.support.coefficients(frequency.abs())?;
         let k = s.stiffness_entries(&coef.stiffness, [false; 2]);
         let c = s.damping_entries(&coef.damping);
         let scaled = k
@@ -268,14 +321,16 @@ fn support_entries(
     Ok(())
 }
 
-/// K + K_s − Ω²M + jΩ(C + C_s − ΩG) on the free DOFs (`[k, m, g]` and `c` restricted to
-/// them), every structural entry present so that the pattern does not depend on Ω.
+/// K + K_s(ω) − ω²M + jω(C + C_s(ω) − ΩG) at spin `speed` Ω and `frequency` ω on the free DOFs
+/// (`[k, m, g]` and `c` restricted to them), every structural entry present so that the
+/// pattern does not depend on Ω or ω.
 fn dynamic_stiffness(
     rotor: &Rotor,
     free: &DofSelection,
     [k, m, g]: [&GlobalMatrix; 3],
     c: Option<&GlobalMatrix>,
     speed: f64,
+    frequency: f64,
 ) -> Result<SparseColMat<usize, c64>> {
     let n = free.len();
     let mut t: Vec<Triplet<usize, usize, c64>> = Vec::new();
@@ -286,14 +341,16 @@ fn dynamic_stiffness(
             }
         }
     };
-    let jw = c64::new(0.0, speed);
+    let jw = c64::new(0.0, frequency);
     add(k, c64::new(1.0, 0.0));
-    add(m, c64::new(-speed * speed, 0.0));
+    add(m, c64::new(-frequency * frequency, 0.0));
     add(g, -jw * speed);
     if let Some(c) = c {
         add(c, jw);
     }
-    support_entries(rotor, free, speed, |i, j, v| t.push(Triplet::new(i, j, v)))?;
+    support_entries(rotor, free, frequency, |i, j, v| {
+        t.push(Triplet::new(i, j, v))
+    })?;
     SparseColMat::try_new_from_triplets(n, n, &t).map_err(|e| Error::Numerical {
         what: "harmonic response",
         reason: format!("{e:?}"),

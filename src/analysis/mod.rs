@@ -3,6 +3,7 @@
 
 mod axisymmetric;
 pub mod campbell;
+pub mod frequency_response;
 pub mod harmonic;
 pub mod modal;
 mod partial;
@@ -12,6 +13,7 @@ pub mod transient;
 pub mod undamped;
 
 pub use campbell::{Branch, Campbell, CampbellDiagram, CriticalSpeed};
+pub use frequency_response::{Excitation, FrequencyResponse, Receptance};
 pub use harmonic::HarmonicResponse;
 pub use modal::{
     EigenSolver, Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, STABILITY_MARGIN,

@@ -17,17 +17,19 @@
 //!   - [`Frozen`](SupportDynamics::Frozen), the paper's: every support as its coefficients
 //!     `K(Ω)`, `C(Ω)` at the spin speed, a second-order system
 //!     `M q̈ + (C + C_s(Ω) − Ω G) q̇ + (K + K_s(Ω)) q = f(t)` integrated by [`Newmark`]
-//!     (average acceleration). Exact for the synchronous steady state (errata E6), not for
-//!     transients, whose frequencies are not Ω.
+//!     (average acceleration by default; other unconditionally stable γ, β through
+//!     [`TimeResponse::newmark_parameters`]). Exact for the synchronous steady state
+//!     (errata E6), not for transients, whose frequencies are not Ω.
 //!   - [`Exact`](SupportDynamics::Exact): supports with internal dynamics (magnetic bearings:
 //!     controller, amplifier and delay states) coupled as extra states, the first-order system
 //!     `E ẏ = A y + f(t)` with `y = [q, q̇, z]` of [`Modal`](crate::Modal)'s exact policy,
 //!     integrated by the [`Trapezoidal`] rule (Newmark average acceleration's first-order
-//!     counterpart: both are exact at `ω_h = (2/Δt) tan(ωΔt/2)`). Other supports enter at
-//!     their coefficients at Ω.
+//!     counterpart: both are exact at `ω_h = (2/Δt) tan(ωΔt/2)`; Newmark's γ, β do not apply).
+//!     Other supports enter at their coefficients at Ω.
 //!
 //! The time step defaults to the paper's `Δt = 2π / (1024 Ω)`. Only the free lateral DOFs are
-//! integrated (axial motion is decoupled).
+//! integrated (axial motion is decoupled). The [`TimeHistory`] holds the translations x, y of
+//! the output nodes and, with [`TimeResponse::record_rotations`], their rotations θx, θy.
 
 use super::statics::{StaticSupportModel, Statics};
 use super::system::{SupportEvaluation, support_terms};
@@ -36,7 +38,7 @@ use crate::integrate::{HarmonicLoad, Load, Newmark, NewmarkState, NoHook};
 use crate::integrate::{Trapezoidal, TrapezoidalState};
 use crate::load::{ThermalLoad, UnbalanceLoad};
 use crate::model::dof::{linear_combination, sparse_from_triplets};
-use crate::model::{DOF_PER_NODE, Dof, DofSelection, GlobalMatrix, Rotor};
+use crate::model::{Dof, DofSelection, GlobalMatrix, Rotor};
 use crate::post::{Orbit, Spectrum, Window};
 use faer::sparse::Triplet;
 use num_complex::Complex64;
@@ -110,12 +112,16 @@ pub struct TimeResponse<'a> {
     discard: f64,
     decimation: usize,
     nodes: Option<Vec<usize>>,
+    rotations: bool,
     start: TransientStart,
     bound: f64,
+    gamma: f64,
+    beta: f64,
 }
 
 /// Result of [`TimeResponse::run`]: lateral displacement histories at the output nodes, plain
-/// data (the static part included).
+/// data (the static part included): translations always, rotations if recorded
+/// ([`TimeResponse::record_rotations`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimeHistory {
     /// Spin speed Ω \[rad/s\].
@@ -130,8 +136,15 @@ pub struct TimeHistory {
     pub x: Vec<Vec<f64>>,
     /// `y[k][i]`: displacement y \[m\], indexed as `x`.
     pub y: Vec<Vec<f64>>,
+    /// `theta_x[k][i]`: rotation θx \[rad\], indexed as `x`; empty (no node) unless
+    /// [`TimeResponse::record_rotations`].
+    pub theta_x: Vec<Vec<f64>>,
+    /// `theta_y[k][i]`: rotation θy \[rad\], as `theta_x`.
+    pub theta_y: Vec<Vec<f64>>,
     /// Static part `(x, y)` \[m\] of each output node.
     pub static_displacement: Vec<[f64; 2]>,
+    /// Static part `(θx, θy)` \[rad\] of each output node (recorded or not).
+    pub static_rotation: Vec<[f64; 2]>,
 }
 
 impl TimeHistory {
@@ -146,22 +159,28 @@ impl TimeHistory {
             })
     }
 
-    /// The history of `dof` (x or y) at `node` \[m\].
+    /// The history of `dof` at `node`: x, y \[m\], or θx, θy \[rad\] if recorded.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] for a node that is not an output node or a DOF other than
-    /// x and y.
+    /// [`Error::InvalidParameter`] for a node that is not an output node, the axial DOF z, or
+    /// a rotation that was not recorded ([`TimeResponse::record_rotations`]).
     pub fn samples(&self, node: usize, dof: Dof) -> Result<&[f64]> {
         let k = self.index(node)?;
-        match dof {
-            Dof::X => Ok(&self.x[k]),
-            Dof::Y => Ok(&self.y[k]),
-            _ => Err(Error::InvalidParameter {
-                field: format!("time history: DOF {}", dof.name()),
-                value: dof.offset() as f64,
-                reason: "only x and y are recorded",
-            }),
-        }
+        let not_recorded = |reason| Error::InvalidParameter {
+            field: format!("time history: DOF {}", dof.name()),
+            value: dof.offset() as f64,
+            reason,
+        };
+        let history = match dof {
+            Dof::X => &self.x,
+            Dof::Y => &self.y,
+            Dof::ThetaX => &self.theta_x,
+            Dof::ThetaY => &self.theta_y,
+            Dof::Z => return Err(not_recorded("axial motion is not integrated")),
+        };
+        history.get(k).map(Vec::as_slice).ok_or_else(|| {
+            not_recorded("rotations are recorded only with TimeResponse::record_rotations(true)")
+        })
     }
 
     /// The orbit at `node`.
@@ -187,7 +206,8 @@ impl<'a> TimeResponse<'a> {
     /// The response of `rotor` at spin `speed` \[rad/s\] (about +z; negative about −z) with
     /// the defaults: gravity on, no other load, [`SupportDynamics::Exact`],
     /// [`StaticSupportModel::Consistent`], 1024 steps per revolution, 100 revolutions, none
-    /// discarded, every node recorded at every step, start at rest, divergence bound 1 m.
+    /// discarded, the translations of every node recorded at every step, start at rest,
+    /// divergence bound 1 m, Newmark γ = 1/2, β = 1/4 (frozen treatment).
     pub fn new(rotor: &'a Rotor, speed: f64) -> Self {
         Self {
             rotor,
@@ -204,8 +224,11 @@ impl<'a> TimeResponse<'a> {
             discard: 0.0,
             decimation: 1,
             nodes: None,
+            rotations: false,
             start: TransientStart::Rest,
             bound: 1.0,
+            gamma: 0.5,
+            beta: 0.25,
         }
     }
 
@@ -284,6 +307,28 @@ impl<'a> TimeResponse<'a> {
         self
     }
 
+    /// Records the rotations θx, θy of the output nodes too (default off: translations
+    /// only), into [`TimeHistory::theta_x`] and [`TimeHistory::theta_y`]; doubles the memory
+    /// of the histories.
+    pub fn record_rotations(mut self, on: bool) -> Self {
+        self.rotations = on;
+        self
+    }
+
+    /// Newmark's γ and β for the [`Frozen`](SupportDynamics::Frozen) treatment (default
+    /// γ = 1/2, β = 1/4: average acceleration, second order, no numerical damping). Checked by
+    /// [`TimeResponse::run`]: finite, and unconditionally stable, `2β ≥ γ ≥ 1/2` — the time
+    /// step follows the spin, not the stiffest mode of the model, so a conditionally stable
+    /// pair would diverge on the shaft's high modes. γ > 1/2 damps high frequencies
+    /// numerically and is first order only. The [`Exact`](SupportDynamics::Exact) treatment
+    /// integrates by the trapezoidal rule, which is the γ = 1/2, β = 1/4 scheme: any other
+    /// pair is rejected there.
+    pub fn newmark_parameters(mut self, gamma: f64, beta: f64) -> Self {
+        self.gamma = gamma;
+        self.beta = beta;
+        self
+    }
+
     /// Initial state of the dynamic part (default [`TransientStart::Rest`]).
     pub fn start(mut self, start: TransientStart) -> Self {
         self.start = start;
@@ -324,7 +369,8 @@ impl<'a> TimeResponse<'a> {
     /// # Errors
     /// - [`Error::InvalidParameter`]: a zero or non-finite speed, non-positive revolutions, a
     ///   discard not less than the duration, zero decimation, a bad time step or divergence
-    ///   bound, a damping matrix of the wrong size;
+    ///   bound, a damping matrix of the wrong size, Newmark parameters that are not finite
+    ///   with `2β ≥ γ ≥ 1/2`, or other than γ = 1/2, β = 1/4 under the exact treatment;
     /// - [`Error::NodeOutOfRange`]: an output node;
     /// - the errors of [`Statics::solve`] (static part), of the supports at Ω, and of the
     ///   integrators ([`Newmark`], [`Trapezoidal`]): singular systems;
@@ -355,6 +401,7 @@ impl<'a> TimeResponse<'a> {
             });
         }
         crate::integrate::check_recording("time response", self.decimation, self.bound)?;
+        self.check_newmark()?;
         let period = TAU / speed.abs();
         let steps = (self.revolutions * period / dt).round();
         if steps > MAX_STEPS {
@@ -384,18 +431,24 @@ impl<'a> TimeResponse<'a> {
         let (static_load, harmonic) = self.loads();
         let q_s = self.static_part(static_load)?;
         let free = rotor.free_lateral_dofs();
-        // Output: (x, y) free indices per node; a constrained DOF stays at its static value.
-        let outputs: Vec<[Option<usize>; 2]> = nodes
+        // Output: the free index of every recorded DOF of every node, node by node; a
+        // constrained DOF stays at its static value.
+        let dofs: &[Dof] = if self.rotations {
+            &Dof::LATERAL
+        } else {
+            &Dof::LATERAL[..2]
+        };
+        let selection = &free;
+        let outputs: Vec<Option<usize>> = nodes
             .iter()
-            .map(|&n| [Dof::X, Dof::Y].map(|d| free.local_index(d.global(n))))
+            .flat_map(|&n| dofs.iter().map(move |d| selection.local_index(d.global(n))))
             .collect();
         let mut run = Run {
             outputs: &outputs,
             steps,
             discard,
             decimation: self.decimation,
-            x: vec![Vec::new(); nodes.len()],
-            y: vec![Vec::new(); nodes.len()],
+            histories: Vec::new(),
         };
         let harmonic_free = free.restrict_vector(&harmonic);
         let load = RotorLoad {
@@ -457,15 +510,26 @@ impl<'a> TimeResponse<'a> {
                 run.record(&mut state).map_err(|e| diverged(e, n))?;
             }
         }
-        let static_displacement: Vec<[f64; 2]> = nodes
-            .iter()
-            .map(|&n| [q_s[DOF_PER_NODE * n], q_s[DOF_PER_NODE * n + 1]])
-            .collect();
-        for (k, s) in static_displacement.iter().enumerate() {
-            run.x[k].iter_mut().for_each(|v| *v += s[0]);
-            run.y[k].iter_mut().for_each(|v| *v += s[1]);
+        let static_part = |[a, b]: [Dof; 2]| -> Vec<[f64; 2]> {
+            nodes
+                .iter()
+                .map(|&n| [q_s[a.global(n)], q_s[b.global(n)]])
+                .collect()
+        };
+        let static_displacement = static_part([Dof::X, Dof::Y]);
+        let static_rotation = static_part([Dof::ThetaX, Dof::ThetaY]);
+        // Histories per recorded DOF (x, y[, θx, θy]), each with its static part.
+        let mut per_dof = vec![Vec::new(); dofs.len()];
+        for (c, mut h) in run.histories.into_iter().enumerate() {
+            let (n, d) = (nodes[c / dofs.len()], dofs[c % dofs.len()]);
+            let s = q_s[d.global(n)];
+            h.iter_mut().for_each(|v| *v += s);
+            per_dof[c % dofs.len()].push(h);
         }
-        let samples = run.x.first().map_or(0, Vec::len);
+        let mut per_dof = per_dof.into_iter();
+        let mut next = || per_dof.next().unwrap_or_default();
+        let (x, y, theta_x, theta_y) = (next(), next(), next(), next());
+        let samples = x.first().map_or(0, Vec::len);
         let start = discard.div_ceil(self.decimation) * self.decimation;
         let interval = dt * self.decimation as f64;
         Ok(TimeHistory {
@@ -475,10 +539,49 @@ impl<'a> TimeResponse<'a> {
                 .map(|i| (start + i * self.decimation) as f64 * dt)
                 .collect(),
             nodes,
-            x: run.x,
-            y: run.y,
+            x,
+            y,
+            theta_x,
+            theta_y,
             static_displacement,
+            static_rotation,
         })
+    }
+
+    /// Rejects Newmark parameters that are not finite with `2β ≥ γ ≥ 1/2`, or other than the
+    /// trapezoidal rule's under the exact treatment.
+    fn check_newmark(&self) -> Result<()> {
+        let (gamma, beta) = (self.gamma, self.beta);
+        let invalid = |field: String, value, reason| {
+            Err(Error::InvalidParameter {
+                field: format!("time response: Newmark {field}"),
+                value,
+                reason,
+            })
+        };
+        if !(gamma.is_finite() && gamma >= 0.5) {
+            return invalid(
+                "gamma".into(),
+                gamma,
+                "must be finite and >= 1/2 (2β ≥ γ ≥ 1/2)",
+            );
+        }
+        if !(beta.is_finite() && 2.0 * beta >= gamma) {
+            return invalid(
+                "beta".into(),
+                beta,
+                "must be finite with 2β >= γ (unconditional stability, 2β ≥ γ ≥ 1/2)",
+            );
+        }
+        if self.dynamics == SupportDynamics::Exact && (gamma, beta) != (0.5, 0.25) {
+            return invalid(
+                format!("parameters γ = {gamma}, β = {beta}"),
+                gamma,
+                "apply only to SupportDynamics::Frozen: the exact treatment integrates by the \
+                 trapezoidal rule (γ = 1/2, β = 1/4)",
+            );
+        }
+        Ok(())
     }
 
     /// The static load (global) and the 1X complex amplitudes (global) of the built-in loads.
@@ -545,6 +648,8 @@ impl<'a> TimeResponse<'a> {
         };
         Ok(
             Newmark::new(&m, &with(&c, &terms.damping)?, &with(&k, &terms.stiffness)?)?
+                .gamma(self.gamma)
+                .beta(self.beta)
                 .time_step(dt)
                 .divergence_bound(self.bound),
         )
@@ -657,29 +762,27 @@ impl<L: Load> Stepper for TrapezoidalState<'_, L> {
     }
 }
 
-/// Steps a [`Stepper`] and records the output displacements after the discarded transient.
+/// Steps a [`Stepper`] and records the output displacements after the discarded transient:
+/// one history per entry of `outputs` (a free index, or `None` for a constrained DOF, zero).
 struct Run<'o> {
-    outputs: &'o [[Option<usize>; 2]],
+    outputs: &'o [Option<usize>],
     steps: usize,
     discard: usize,
     decimation: usize,
-    x: Vec<Vec<f64>>,
-    y: Vec<Vec<f64>>,
+    histories: Vec<Vec<f64>>,
 }
 
 impl Run<'_> {
     fn record(&mut self, state: &mut impl Stepper) -> Result<()> {
         let kept = (self.steps + 1).saturating_sub(self.discard) / self.decimation + 1;
-        self.x = crate::integrate::histories(self.x.len(), kept)?;
-        self.y = crate::integrate::histories(self.y.len(), kept)?;
+        self.histories = crate::integrate::histories(self.outputs.len(), kept)?;
         for step in 0..=self.steps {
             if step > 0 {
                 state.advance()?;
             }
             if step >= self.discard && step % self.decimation == 0 {
-                for (k, [ix, iy]) in self.outputs.iter().enumerate() {
-                    self.x[k].push(ix.map_or(0.0, |i| state.displacement(i)));
-                    self.y[k].push(iy.map_or(0.0, |i| state.displacement(i)));
+                for (h, output) in self.histories.iter_mut().zip(self.outputs) {
+                    h.push(output.map_or(0.0, |i| state.displacement(i)));
                 }
             }
         }
