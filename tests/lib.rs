@@ -9,6 +9,7 @@ mod cli;
 mod common;
 mod element_effects;
 mod elements;
+mod frequency_response;
 mod harmonic;
 mod loads;
 mod modal;
