@@ -118,15 +118,33 @@ fn modal_of_the_simply_supported_shaft_gives_the_beam_frequencies() {
     );
     assert_keys(
         &json,
-        &["speed", "policy", "modes", "overdamped", "stability"],
+        &[
+            "speed",
+            "policy",
+            "solver",
+            "modes",
+            "heavily_damped",
+            "overdamped",
+            "stability",
+        ],
     );
     assert_eq!(number(&json["speed"]), 0.0);
     assert_eq!(json["policy"], "exact");
+    assert_eq!(json["solver"], "dense");
     assert_keys(
         &json["stability"],
-        &["max_real_part", "stable", "least_damped"],
+        &[
+            "max_real_part",
+            "stable",
+            "least_damped",
+            "complete",
+            "reliable",
+            "residual",
+        ],
     );
     assert_eq!(json["stability"]["stable"], true);
+    assert_eq!(json["stability"]["complete"], true);
+    assert_eq!(json["stability"]["reliable"], true);
     assert!(json["overdamped"].as_array().unwrap().is_empty());
     let modes = json["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 6);
@@ -140,9 +158,11 @@ fn modal_of_the_simply_supported_shaft_gives_the_beam_frequencies() {
                 "log_dec",
                 "whirl",
                 "support_frequency",
+                "residual",
             ],
         );
         assert!(["forward", "backward", "mixed"].contains(&m["whirl"].as_str().unwrap()));
+        assert!(number(&m["residual"]) < 1e-12);
     }
     // Distinct frequencies: each comes twice (the x-z and y-z planes).
     let mut distinct: Vec<f64> = Vec::new();
@@ -174,6 +194,58 @@ fn modal_accepts_negative_speeds_and_the_policies() {
 }
 
 #[test]
+fn modal_and_campbell_take_every_solver_with_the_same_modes() {
+    let modal = |solver| {
+        run_json(
+            "modal",
+            "overhung_rotor.toml",
+            &["--speed", "800", "--modes", "4", "--solver", solver],
+        )
+    };
+    let (dense, partial) = (modal("dense"), modal("shift-invert"));
+    assert_eq!(dense["solver"], "dense");
+    assert_eq!(partial["solver"], "shift-invert");
+    assert_eq!(modal("auto")["solver"], "dense");
+    assert_eq!(partial["stability"]["complete"], false);
+    let frequencies = |json: &Value| -> Vec<f64> {
+        json["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| number(&m["damped_frequency"]))
+            .collect()
+    };
+    for (d, p) in frequencies(&dense).iter().zip(frequencies(&partial)) {
+        assert!(rel(*d, p, 1.0) < 1e-9, "{d} vs {p}");
+    }
+    let campbell = run_json(
+        "campbell",
+        "overhung_rotor.toml",
+        &[
+            "--speeds",
+            "0:1000:3",
+            "--modes",
+            "2",
+            "--solver",
+            "shift-invert",
+        ],
+    );
+    assert_eq!(campbell["solver"], "shift-invert");
+    assert_fails(
+        &[
+            "modal",
+            model_path("overhung_rotor.toml").to_str().unwrap(),
+            "--speed",
+            "0",
+            "--solver",
+            "qr",
+        ],
+        2,
+        "--solver",
+    );
+}
+
+#[test]
 fn campbell_of_the_jeffcott_rotor_finds_the_critical_speeds() {
     let json = run_json(
         "campbell",
@@ -188,6 +260,7 @@ fn campbell_of_the_jeffcott_rotor_finds_the_critical_speeds() {
             "speeds",
             "orders",
             "policy",
+            "solver",
             "branches",
             "critical_speeds",
             "stability_threshold",

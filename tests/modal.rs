@@ -440,9 +440,9 @@ fn shift_invert_solver_finds_the_same_lowest_modes() {
     assert!(dense.stability.complete && !partial.stability.complete);
     assert_eq!(partial.solver, EigenSolver::ShiftInvert);
     // Exact support dynamics (controller states) in the sparse pencil too, and the frozen
-    // coefficients, agree with the dense solver. These modes are heavily damped (ζ ≈ 0.9) and
-    // come in x/y pairs split by 3e-8 only, so their eigenvalues are ill-conditioned: both
-    // solvers have backward errors of 1e-15 … 1e-8, and agree to 1e-7.
+    // coefficients, agree with the dense solver, down to the x/y pairs of the heavily damped
+    // (ζ ≈ 0.9) rigid modes split by 3e-8 only, which the refinement of clusters separates;
+    // to 1e-8 on the stiff shaft's mode at 3.7e7 rad/s.
     let amb = amb_rotor(Disk::new(10.0, 0.1, 0.2));
     for policy in [SupportPolicy::Exact, SupportPolicy::RunningSpeed] {
         let solve = |solver| {
@@ -458,7 +458,7 @@ fn shift_invert_solver_finds_the_same_lowest_modes() {
         assert_eq!(d.modes.len(), p.modes.len());
         for (d, p) in d.modes.iter().zip(&p.modes) {
             assert!(
-                (d.eigenvalue - p.eigenvalue).norm() <= 1e-7 * d.eigenvalue.norm(),
+                (d.eigenvalue - p.eigenvalue).norm() <= 1e-8 * d.eigenvalue.norm(),
                 "{policy:?}: {} vs {} (residuals {:e}, {:e})",
                 d.eigenvalue,
                 p.eigenvalue,
@@ -466,7 +466,7 @@ fn shift_invert_solver_finds_the_same_lowest_modes() {
                 p.residual
             );
             assert!(
-                p.residual < 1e-7,
+                p.residual < 1e-12,
                 "{policy:?}: residual {:e} {:e} {}",
                 p.residual,
                 d.residual,

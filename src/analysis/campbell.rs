@@ -63,6 +63,9 @@ pub struct CampbellDiagram {
     pub stable: Vec<bool>,
     /// Lowest unstable speed \[rad/s\], if any (the first speed if unstable there already).
     pub stability_threshold: Option<f64>,
+    /// The eigensolver used at every speed ([`EigenSolver::Auto`] resolved); with
+    /// [`EigenSolver::ShiftInvert`] the stability covers the computed modes only.
+    pub solver: EigenSolver,
 }
 
 /// A Campbell-diagram sweep.
@@ -188,6 +191,7 @@ impl<'a> Campbell<'a> {
             max_real_part,
             stable,
             stability_threshold,
+            solver: prepared.solver(),
         })
     }
 }

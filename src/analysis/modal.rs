@@ -67,10 +67,12 @@ pub const RESIDUAL_TOLERANCE: f64 = 1e-8;
 pub const DEFAULT_MAX_DAMPING_RATIO: f64 = 0.99;
 
 /// State-space dimension (2 × free lateral DOFs + support states) up to which
-/// [`EigenSolver::Auto`] takes the dense solver. Measured (benches/modal.rs, `crossover`): the
-/// dense solve of all eigenvalues and the shift-invert solve of the 12 lowest modes take the
-/// same time at about this size.
-pub const AUTO_DENSE_LIMIT: usize = 400;
+/// [`EigenSolver::Auto`] takes the dense solver. Measured (benches/modal.rs, `crossover`, on
+/// shafts with two disks): the dense solve of every eigenvalue and the shift-invert solve of
+/// the 12 lowest modes take the same time at about 150 states (≈ 5 ms); at 200 the dense one
+/// costs about 1.5 × as much and still gives the complete stability verdict, so the limit
+/// keeps models of the paper rotor's size (148 states with the exact AMB loop) dense.
+pub const AUTO_DENSE_LIMIT: usize = 200;
 
 /// Default memory limit of a modal analysis \[bytes\] (4 GiB): a dense solve or an Arnoldi
 /// basis that would need more is refused with [`Error::TooLarge`] before anything is allocated.

@@ -143,20 +143,21 @@ impl FreeMatrices {
     ) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
         let n = self.n();
         let (k, d) = self.pencil_matrices(speed, terms)?;
-        // The scale ω_s of the displacements is best near the wanted |λ|: a first pass at the
-        // model's typical frequency, a second at the geometric mean of what it found if that
-        // is more than a factor of 10 away.
+        // The scale ω_s of the displacements is best near the wanted |λ|: the model's typical
+        // frequency corrected by a few power steps towards the lowest |λ|, and a second pass
+        // at the geometric mean of what the first found if that is a factor of 10 away.
         let mut omega = typical_frequency(&k, &self.m);
+        let states = StateScaling::new(terms, omega);
+        let op = shifted(|shift| PencilOperator::new(self, terms, &k, &d, &states, omega, shift))?;
+        omega = op.lowest_magnitude_estimate().unwrap_or(omega) * LOW_BAND;
         let mut passes = 0;
         let (mut lambda, vectors) = loop {
-            let states = StateScaling::new(terms, omega);
-            let op =
-                shifted(|shift| PencilOperator::new(self, terms, &k, &d, &states, omega, shift))?;
+            let op = op.rescaled(omega);
             let (mu, vectors) = arnoldi(&op, count, n, memory_limit)?;
             let lambda: Vec<Complex64> = mu.iter().map(|m| op.sigma + 1.0 / m).collect();
             passes += 1;
             let size = geometric_mean(lambda.iter().map(|l| l.norm()));
-            let off = !(size > 0.1 * omega && size < 10.0 * omega);
+            let off = !(size > omega / 3.0 && size < 3.0 * omega);
             if passes == 1 && off && size.is_finite() && size > 0.0 {
                 omega = size;
                 continue;
@@ -169,9 +170,10 @@ impl FreeMatrices {
     }
 
     /// Pairs the solver resolved poorly (backward error above [`REFINE_ABOVE`]: far from the
-    /// shift, or in a cluster) get a few steps of inverse iteration at their own eigenvalue; a
-    /// refined pair is kept if its backward error is smaller and it stayed closer to where it
-    /// was than to any other distinct eigenvalue.
+    /// shift, or in a cluster of nearly equal eigenvalues such as the x/y pairs of a nearly
+    /// isotropic rotor) are refined together with the pairs within 1e-6 of them, by
+    /// [`FreeMatrices::refine_cluster`]; the refined cluster is kept if its worst backward error
+    /// is smaller.
     fn refine_poor_pairs(
         &self,
         speed: f64,
@@ -181,46 +183,66 @@ impl FreeMatrices {
         shapes: &mut Mat<Complex64>,
     ) {
         let n = self.n();
+        let column = |shapes: &Mat<Complex64>, j: usize| -> Vec<Complex64> {
+            (0..n).map(|i| shapes[(i, j)]).collect()
+        };
+        let residuals: Vec<f64> = (0..lambda.len())
+            .map(|j| self.residual(speed, terms, lambda[j], &column(shapes, j)))
+            .collect();
+        let mut done = vec![false; lambda.len()];
         for j in 0..lambda.len() {
-            let q: Vec<Complex64> = (0..n).map(|i| shapes[(i, j)]).collect();
-            let before = self.residual(speed, terms, lambda[j], &q);
-            if before <= REFINE_ABOVE {
+            if done[j] || residuals[j] <= REFINE_ABOVE {
                 continue;
             }
-            // Distance to the nearest distinct eigenvalue (a degenerate partner is the same).
-            let gap = lambda
+            let cluster: Vec<usize> = (0..lambda.len())
+                .filter(|&i| !done[i] && (lambda[i] - lambda[j]).norm() <= 1e-6 * lambda[j].norm())
+                .collect();
+            for &i in &cluster {
+                done[i] = true;
+            }
+            let before = cluster.iter().map(|&i| residuals[i]).fold(0.0, f64::max);
+            let start: Vec<(Complex64, Vec<Complex64>)> = cluster
                 .iter()
-                .map(|l| (l - lambda[j]).norm())
-                .filter(|&g| g > 1e-8 * lambda[j].norm())
-                .fold(f64::INFINITY, f64::min);
-            if let Some((l, q)) = self.refine(terms, k, d, lambda[j], &q) {
-                let after = self.residual(speed, terms, l, &q);
-                if after < before && (l - lambda[j]).norm() < 0.5 * gap {
-                    lambda[j] = l;
-                    for (i, v) in q.into_iter().enumerate() {
-                        shapes[(i, j)] = v;
+                .map(|&i| (lambda[i], column(shapes, i)))
+                .collect();
+            let Some(refined) = self.refine_cluster(terms, k, d, &start) else {
+                continue;
+            };
+            let after = refined
+                .iter()
+                .map(|(l, q)| self.residual(speed, terms, *l, q))
+                .fold(0.0, f64::max);
+            if after < before {
+                for (&i, (l, q)) in cluster.iter().zip(refined) {
+                    lambda[i] = l;
+                    for (r, v) in q.into_iter().enumerate() {
+                        shapes[(r, i)] = v;
                     }
                 }
             }
         }
     }
 
-    /// Inverse iteration on the pencil at the fixed complex shift σ = `lambda`, from the
-    /// eigenvector `[q, λq, z(λ)]` (`z` the support states' response): three solves with
-    /// `S(σ)` of the module docs in complex arithmetic, λ from the last quotient. `None` if
-    /// `S(σ)` cannot be factored (σ is an eigenvalue to working precision).
-    fn refine(
+    /// Subspace iteration on the pencil at the complex shift σ = the mean of a cluster of
+    /// eigenvalues, from their eigenvectors `[q, λq, z(λ)]` (`z` the support states' response):
+    /// three block solves with `S(σ)` of the module docs in complex arithmetic, then a
+    /// Rayleigh–Ritz step on the block, so that nearly equal eigenvalues separate instead of
+    /// mixing. Returns the refined pairs in the order of `start` (each matched to the nearest
+    /// start value); `None` if `S(σ)` cannot be factored or the block degenerates.
+    fn refine_cluster(
         &self,
         terms: &SupportTerms,
         k: &GlobalMatrix,
         d: &GlobalMatrix,
-        lambda: Complex64,
-        q: &[Complex64],
-    ) -> Option<(Complex64, Vec<Complex64>)> {
+        start: &[(Complex64, Vec<Complex64>)],
+    ) -> Option<Vec<(Complex64, Vec<Complex64>)>> {
         let n = self.n();
         let ns = terms.n_states();
-        let sigma = lambda;
+        let zero = Complex64::new(0.0, 0.0);
         let one = Complex64::new(1.0, 0.0);
+        // A shift just off the mean, so that it is no eigenvalue to working precision.
+        let mean = start.iter().map(|(l, _)| l).sum::<Complex64>() / start.len() as f64;
+        let sigma = mean * (1.0 + 1e-9);
         let mut t: Vec<Triplet<usize, usize, Complex64>> = Vec::new();
         for (a, s) in [(k, one), (d, sigma), (&self.m, sigma * sigma)] {
             for j in 0..a.ncols() {
@@ -229,25 +251,12 @@ impl FreeMatrices {
                 }
             }
         }
-        // x = [q, λ q, z], with the support states of the eigenvector.
-        let mut x: Vec<Complex64> = q
-            .iter()
-            .copied()
-            .chain(q.iter().map(|v| v * lambda))
-            .collect();
         let mut offset = n;
         for axis in &terms.dynamics {
             let dy = &axis.dynamics;
-            let ns = axis.n_states();
-            let u = axis.sensor.map_or(Complex64::new(0.0, 0.0), |s| q[s]);
-            let response = axis.state_response(lambda)?;
-            for i in 0..ns {
-                for j in 0..ns {
-                    let shift = if i == j {
-                        sigma
-                    } else {
-                        Complex64::new(0.0, 0.0)
-                    };
+            for i in 0..axis.n_states() {
+                for j in 0..axis.n_states() {
+                    let shift = if i == j { sigma } else { zero };
                     t.push(Triplet::new(offset + i, offset + j, dy.a[(i, j)] - shift));
                 }
                 if let Some(sensor) = axis.sensor {
@@ -264,40 +273,84 @@ impl FreeMatrices {
                         Complex64::new(-dy.c[i], 0.0),
                     ));
                 }
-                x.push(response[i] * u);
             }
-            offset += ns;
+            offset += axis.n_states();
         }
         let s_matrix =
             faer::sparse::SparseColMat::try_new_from_triplets(n + ns, n + ns, &t).ok()?;
         let lu = s_matrix.sp_lu().ok()?;
-        let mut mu = Complex64::new(0.0, 0.0);
-        for _ in 0..3 {
+        // T x = (Â − σE)⁻¹ E x on full states [q, v, z].
+        let apply = |x: &[Complex64]| -> Vec<Complex64> {
             let (xq, rest) = x.split_at(n);
             let (xv, xz) = rest.split_at(n);
-            let mut top = vec![Complex64::new(0.0, 0.0); n];
+            let mut top = vec![zero; n];
             add_product(&self.m, xv, &mut top, -one);
             add_product(d, xq, &mut top, -one);
             add_product(&self.m, xq, &mut top, -sigma);
             let mut rhs =
                 faer::Col::<Complex64>::from_fn(n + ns, |i| if i < n { top[i] } else { xz[i - n] });
             faer::linalg::solvers::Solve::solve_in_place(&lu, rhs.as_mat_mut());
-            let next: Vec<Complex64> = (0..n)
+            (0..n)
                 .map(|i| rhs[i])
                 .chain((0..n).map(|i| xq[i] + sigma * rhs[i]))
                 .chain((n..n + ns).map(|i| rhs[i]))
+                .collect()
+        };
+        let mut block: Vec<Vec<Complex64>> = Vec::with_capacity(start.len());
+        for (lambda, q) in start {
+            let mut x: Vec<Complex64> = q
+                .iter()
+                .copied()
+                .chain(q.iter().map(|v| v * lambda))
                 .collect();
-            let dot: Complex64 = x.iter().zip(&next).map(|(a, b)| a.conj() * b).sum();
-            let norm_x: f64 = x.iter().map(|v| v.norm_sqr()).sum();
-            let norm_next = next.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
-            if !(norm_next.is_finite() && norm_next > 0.0) {
-                return None;
+            for axis in &terms.dynamics {
+                let u = axis.sensor.map_or(zero, |s| q[s]);
+                let response = axis.state_response(*lambda)?;
+                x.extend(response.iter().map(|r| r * u));
             }
-            mu = dot / norm_x;
-            x = next.into_iter().map(|v| v / norm_next).collect();
+            block.push(x);
         }
-        let refined = sigma + 1.0 / mu;
-        (refined.re.is_finite() && refined.im.is_finite()).then(|| (refined, x[..n].to_vec()))
+        for _ in 0..3 {
+            orthonormalize(&mut block)?;
+            block = block.iter().map(|x| apply(x)).collect();
+        }
+        orthonormalize(&mut block)?;
+        let images: Vec<Vec<Complex64>> = block.iter().map(|x| apply(x)).collect();
+        let size = block.len();
+        let h = Mat::<Complex64>::from_fn(size, size, |i, j| {
+            block[i]
+                .iter()
+                .zip(&images[j])
+                .map(|(a, b)| a.conj() * b)
+                .sum()
+        });
+        let eig = h.eigen().ok()?;
+        let (mu, y) = (eig.S().column_vector(), eig.U());
+        let mut refined: Vec<(Complex64, Vec<Complex64>)> = (0..size)
+            .map(|c| {
+                let q = (0..n)
+                    .map(|i| (0..size).map(|l| y[(l, c)] * block[l][i]).sum())
+                    .collect();
+                (sigma + 1.0 / mu[c], q)
+            })
+            .collect();
+        if refined
+            .iter()
+            .any(|(l, _)| !(l.re.is_finite() && l.im.is_finite()))
+        {
+            return None;
+        }
+        // In the order of the start values: each takes the nearest refined value left.
+        let mut ordered = Vec::with_capacity(size);
+        for (lambda, _) in start {
+            let nearest = (0..refined.len()).min_by(|&a, &b| {
+                (refined[a].0 - lambda)
+                    .norm()
+                    .total_cmp(&(refined[b].0 - lambda).norm())
+            })?;
+            ordered.push(refined.swap_remove(nearest));
+        }
+        Some(ordered)
     }
 
     /// The `count` lowest eigenvalues ω² of `K_sym φ = ω² M φ`, with `k_sym` the symmetric
@@ -349,6 +402,24 @@ impl FreeMatrices {
         }
         Ok((values, real))
     }
+}
+
+/// Modified Gram–Schmidt on complex vectors; `None` if they are (numerically) dependent.
+fn orthonormalize(block: &mut [Vec<Complex64>]) -> Option<()> {
+    for j in 0..block.len() {
+        let (done, rest) = block.split_at_mut(j);
+        let x = &mut rest[0];
+        for q in done.iter() {
+            let c: Complex64 = q.iter().zip(x.iter()).map(|(a, b)| a.conj() * b).sum();
+            x.iter_mut().zip(q).for_each(|(xi, qi)| *xi -= c * qi);
+        }
+        let norm = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        if !(norm.is_finite() && norm > 0.0) {
+            return None;
+        }
+        x.iter_mut().for_each(|v| *v /= norm);
+    }
+    Some(())
 }
 
 /// The dense matrix of an operator, column by column.
@@ -534,13 +605,10 @@ impl<'s> PencilOperator<'s> {
     }
 }
 
-impl Operator for PencilOperator<'_> {
-    fn dim(&self) -> usize {
-        2 * self.n + self.n_states
-    }
-
-    fn apply(&self, out: &mut [f64], x: &[f64]) {
-        let (n, w) = (self.n, self.omega);
+impl PencilOperator<'_> {
+    /// `out = T x` in the states `[ω q, q̇, Σ z]` scaled by `omega`.
+    fn apply_scaled(&self, out: &mut [f64], x: &[f64], omega: f64) {
+        let (n, w) = (self.n, omega);
         let mut work = self.work.borrow_mut();
         let Work { rhs, q, stack } = &mut *work;
         let (xq, rest) = x.split_at(n);
@@ -568,6 +636,64 @@ impl Operator for PencilOperator<'_> {
             ov[i] = q[i] + self.sigma * rhs[i];
         }
         oz.copy_from_slice(&rhs[n..]);
+    }
+
+    /// The same operator on the states scaled by `omega` instead (same factors).
+    fn rescaled(&self, omega: f64) -> Rescaled<'_, '_> {
+        Rescaled {
+            op: self,
+            omega,
+            sigma: self.sigma,
+        }
+    }
+
+    /// |λ − σ| of the eigenvalue nearest the shift, roughly (within a small factor): eight
+    /// power steps on `T`.
+    fn lowest_magnitude_estimate(&self) -> Option<f64> {
+        let dim = self.dim();
+        let mut x: Vec<f64> = (0..dim)
+            .map(|i| 1.0 + ((i * 7919) % 101) as f64 / 101.0)
+            .collect();
+        normalize(&mut x);
+        let mut y = vec![0.0; dim];
+        let mut growth = 0.0;
+        for _ in 0..8 {
+            self.apply(&mut y, &x);
+            growth = y.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if !(growth.is_finite() && growth > 0.0) {
+                return None;
+            }
+            x.iter_mut().zip(&y).for_each(|(x, y)| *x = y / growth);
+        }
+        let estimate = 1.0 / growth;
+        (estimate.is_finite() && estimate > 0.0).then_some(estimate)
+    }
+}
+
+impl Operator for PencilOperator<'_> {
+    fn dim(&self) -> usize {
+        2 * self.n + self.n_states
+    }
+
+    fn apply(&self, out: &mut [f64], x: &[f64]) {
+        self.apply_scaled(out, x, self.omega);
+    }
+}
+
+/// A [`PencilOperator`] on states scaled by another ω.
+struct Rescaled<'o, 's> {
+    op: &'o PencilOperator<'s>,
+    omega: f64,
+    sigma: f64,
+}
+
+impl Operator for Rescaled<'_, '_> {
+    fn dim(&self) -> usize {
+        self.op.dim()
+    }
+
+    fn apply(&self, out: &mut [f64], x: &[f64]) {
+        self.op.apply_scaled(out, x, self.omega);
     }
 }
 
@@ -660,6 +786,10 @@ fn add_mat_vec(a: &GlobalMatrix, x: &[f64], y: &mut [f64], s: f64) {
     }
 }
 
+/// The displacement scale ω_s of the Arnoldi iteration in units of the estimated lowest |λ|:
+/// the wanted eigenvalues reach some tens of times the lowest, and ω_s is best in their middle.
+const LOW_BAND: f64 = 3.0;
+
 /// Backward error (on Eq. 17) above which a Ritz pair is refined by inverse iteration.
 const REFINE_ABOVE: f64 = 1e-12;
 
@@ -689,25 +819,28 @@ fn arnoldi(
             });
         }
         // Basis V (dim × (m+1)) and Hessenberg H ((m+1) × m), from a start vector with every
-        // component present.
-        let mut v = vec![vec![0.0; dim]; m + 1];
+        // component present. Classical Gram–Schmidt twice, as matrix–vector products.
+        let mut v = Mat::<f64>::zeros(dim, m + 1);
         let mut h = Mat::<f64>::zeros(m + 1, m);
-        for (i, x) in v[0].iter_mut().enumerate() {
-            *x = 1.0 + ((i * 7919) % 101) as f64 / 101.0;
-        }
-        normalize(&mut v[0]);
+        let mut x: Vec<f64> = (0..dim)
+            .map(|i| 1.0 + ((i * 7919) % 101) as f64 / 101.0)
+            .collect();
+        normalize(&mut x);
+        v.col_as_slice_mut(0).copy_from_slice(&x);
+        let mut w = vec![0.0; dim];
         let mut size = m;
         for j in 0..m {
-            let (done, rest) = v.split_at_mut(j + 1);
-            let w = &mut rest[0];
-            op.apply(w, &done[j]);
+            x.copy_from_slice(v.col_as_slice(j));
+            op.apply(&mut w, &x);
+            let basis = v.subcols(0, j + 1);
             for _ in 0..2 {
-                for (i, vi) in done.iter().enumerate() {
-                    let c: f64 = vi.iter().zip(w.iter()).map(|(a, b)| a * b).sum();
-                    h[(i, j)] += c;
-                    for (wk, vk) in w.iter_mut().zip(vi) {
-                        *wk -= c * vk;
-                    }
+                let c: faer::Col<f64> = basis.transpose() * faer::ColRef::from_slice(&w);
+                let projection: faer::Col<f64> = basis * &c;
+                for (wk, pk) in w.iter_mut().zip(projection.iter()) {
+                    *wk -= pk;
+                }
+                for i in 0..=j {
+                    h[(i, j)] += c[i];
                 }
             }
             let norm = w.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -722,8 +855,8 @@ fn arnoldi(
                 size = j + 1; // an invariant subspace: the Ritz values are exact
                 break;
             }
-            for x in w.iter_mut() {
-                *x /= norm;
+            for (vk, wk) in v.col_as_slice_mut(j + 1).iter_mut().zip(&w) {
+                *vk = wk / norm;
             }
         }
         let hm = Mat::from_fn(size, size, |i, j| h[(i, j)]);
@@ -741,11 +874,18 @@ fn arnoldi(
             .all(|&k| beta * y[(size - 1, k)].norm() <= RITZ_TOLERANCE * s[k].norm());
         if converged || m == dim {
             let values: Vec<Complex64> = order.iter().map(|&k| s[k]).collect();
-            let vectors = Mat::from_fn(rows.min(dim), order.len(), |i, c| {
-                (0..size)
-                    .map(|l| y[(l, order[c])] * v[l][i])
-                    .sum::<Complex64>()
-            });
+            // Ritz vectors V y, accumulated column by column over contiguous basis vectors.
+            let rows = rows.min(dim);
+            let mut vectors = Mat::<Complex64>::zeros(rows, order.len());
+            for (c, &k) in order.iter().enumerate() {
+                let mut column = vectors.col_mut(c);
+                for l in 0..size {
+                    let weight = y[(l, k)];
+                    for (i, &b) in v.col_as_slice(l)[..rows].iter().enumerate() {
+                        column[i] += weight * b;
+                    }
+                }
+            }
             return Ok((values, vectors));
         }
         m = (2 * m).min(dim);

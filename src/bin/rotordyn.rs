@@ -2,8 +2,8 @@
 //!
 //! ```text
 //! rotordyn static   MODEL [--frozen-at W]
-//! rotordyn modal    MODEL --speed W [--modes N] [--policy P]
-//! rotordyn campbell MODEL --speeds START:STOP:N [--order S]... [--modes N] [--policy P]
+//! rotordyn modal    MODEL --speed W [--modes N] [--policy P] [--solver S]
+//! rotordyn campbell MODEL --speeds START:STOP:N [--order S]... [--modes N] [--policy P] [--solver S]
 //! rotordyn unbalance MODEL --speeds START:STOP:N [--node K]...
 //! rotordyn transient MODEL --speed W --revolutions N [--node K]... [--dynamics D] [--samples] …
 //! ```
@@ -20,7 +20,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use num_complex::Complex64;
 use rotordyn::post::{Ellipse, Orbit, Peak, Spectrum, Window};
 use rotordyn::{
-    Campbell, CampbellDiagram, Dof, HarmonicResponse, Modal, ModalSolution, ModelFile,
+    Campbell, CampbellDiagram, Dof, EigenSolver, HarmonicResponse, Modal, ModalSolution, ModelFile,
     RayleighBasis, RayleighDamping, Rotor, StaticSolution, StaticSupportModel, Statics,
     SupportDynamics, SupportPolicy, TimeHistory, TimeResponse, TransientStart, UnbalanceLoad,
 };
@@ -72,6 +72,9 @@ enum Command {
         /// How frequency-dependent supports are evaluated.
         #[arg(long, value_enum, default_value_t = Policy::Exact)]
         policy: Policy,
+        /// The eigensolver.
+        #[arg(long, value_enum, default_value_t = Solver::Auto)]
+        solver: Solver,
     },
     /// Campbell diagram: modal analyses over a speed range, modes tracked across speeds,
     /// critical speeds and the stability threshold.
@@ -91,6 +94,9 @@ enum Command {
         /// How frequency-dependent supports are evaluated.
         #[arg(long, value_enum, default_value_t = Policy::Exact)]
         policy: Policy,
+        /// The eigensolver of every speed.
+        #[arg(long, value_enum, default_value_t = Solver::Auto)]
+        solver: Solver,
     },
     /// Synchronous unbalance response: the steady state under the model's [[unbalance]] at
     /// each speed (Bode data and orbit ellipses), with its [rayleigh_damping] if any.
@@ -176,6 +182,27 @@ impl Policy {
             Policy::Exact => "exact",
             Policy::RunningSpeed => "running-speed",
             Policy::ModeFrequency => "mode-frequency",
+        }
+    }
+}
+
+/// [`EigenSolver`] on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Solver {
+    /// Dense up to the crossover size (and for every mode), shift-invert above.
+    Auto,
+    /// Every eigenvalue (complete stability verdict); memory grows as the size squared.
+    Dense,
+    /// The lowest modes only, sparse (large models).
+    ShiftInvert,
+}
+
+impl Solver {
+    fn library(self) -> EigenSolver {
+        match self {
+            Solver::Auto => EigenSolver::Auto,
+            Solver::Dense => EigenSolver::Dense,
+            Solver::ShiftInvert => EigenSolver::ShiftInvert,
         }
     }
 }
@@ -356,7 +383,9 @@ struct ReactionOutput {
 struct ModalOutput {
     speed: Option<f64>,
     policy: &'static str,
+    solver: &'static str,
     modes: Vec<ModeOutput>,
+    heavily_damped: Vec<ModeOutput>,
     overdamped: Vec<Option<f64>>,
     stability: StabilityOutput,
 }
@@ -369,6 +398,7 @@ struct ModeOutput {
     log_dec: Option<f64>,
     whirl: &'static str,
     support_frequency: Option<f64>,
+    residual: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -376,6 +406,9 @@ struct StabilityOutput {
     max_real_part: Option<f64>,
     stable: bool,
     least_damped: Option<usize>,
+    complete: bool,
+    reliable: bool,
+    residual: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -383,6 +416,7 @@ struct CampbellOutput {
     speeds: Vec<Option<f64>>,
     orders: Vec<Option<f64>>,
     policy: &'static str,
+    solver: &'static str,
     branches: Vec<BranchOutput>,
     critical_speeds: Vec<CriticalSpeedOutput>,
     stability_threshold: Option<f64>,
@@ -582,11 +616,8 @@ fn static_output(rotor: &Rotor, frozen_at: Option<f64>, solution: &StaticSolutio
 }
 
 fn modal_output(policy: Policy, solution: &ModalSolution) -> ModalOutput {
-    ModalOutput {
-        speed: json_number(solution.speed),
-        policy: policy.name(),
-        modes: solution
-            .modes
+    let modes = |modes: &[rotordyn::Mode]| {
+        modes
             .iter()
             .map(|m| ModeOutput {
                 damped_frequency: json_number(m.damped_frequency),
@@ -595,13 +626,25 @@ fn modal_output(policy: Policy, solution: &ModalSolution) -> ModalOutput {
                 log_dec: json_number(m.log_dec),
                 whirl: m.whirl.name(),
                 support_frequency: m.support_frequency.and_then(json_number),
+                residual: json_number(m.residual),
             })
-            .collect(),
+            .collect()
+    };
+    let stability = &solution.stability;
+    ModalOutput {
+        speed: json_number(solution.speed),
+        policy: policy.name(),
+        solver: solution.solver.name(),
+        modes: modes(&solution.modes),
+        heavily_damped: modes(&solution.heavily_damped),
         overdamped: json_numbers(&solution.overdamped),
         stability: StabilityOutput {
-            max_real_part: json_number(solution.stability.max_real_part),
-            stable: solution.stability.stable,
-            least_damped: solution.stability.least_damped,
+            max_real_part: json_number(stability.max_real_part),
+            stable: stability.stable,
+            least_damped: stability.least_damped,
+            complete: stability.complete,
+            reliable: stability.reliable,
+            residual: json_number(stability.residual),
         },
     }
 }
@@ -611,6 +654,7 @@ fn campbell_output(orders: &[f64], policy: Policy, diagram: &CampbellDiagram) ->
         speeds: json_numbers(&diagram.speeds),
         orders: json_numbers(orders),
         policy: policy.name(),
+        solver: diagram.solver.name(),
         branches: diagram
             .branches
             .iter()
@@ -991,12 +1035,14 @@ fn run(command: &Command) -> Result<Output, String> {
             speed,
             modes,
             policy,
+            solver,
         } => {
             let (_, rotor) = load(model)?;
             let solution = Modal::new(&rotor)
                 .speed(*speed)
                 .modes(*modes)
                 .policy(policy.library())
+                .solver(solver.library())
                 .solve()
                 .map_err(|e| format!("modal analysis of {}: {e}", model.display()))?;
             Output::Modal(modal_output(*policy, &solution))
@@ -1007,6 +1053,7 @@ fn run(command: &Command) -> Result<Output, String> {
             orders,
             modes,
             policy,
+            solver,
         } => {
             let (_, rotor) = load(model)?;
             let diagram = Campbell::new(&rotor)
@@ -1014,6 +1061,7 @@ fn run(command: &Command) -> Result<Output, String> {
                 .orders(orders)
                 .modes(*modes)
                 .policy(policy.library())
+                .solver(solver.library())
                 .solve()
                 .map_err(|e| format!("campbell analysis of {}: {e}", model.display()))?;
             Output::Campbell(campbell_output(orders, *policy, &diagram))
