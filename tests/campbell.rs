@@ -2,6 +2,7 @@
 //! through crossings, stability thresholds.
 
 use crate::common::{assert_rel, rayleigh_shaft_coefficients, steel};
+use rotordyn::analysis::CriticalSpeed;
 use rotordyn::*;
 
 fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
@@ -79,18 +80,24 @@ fn rayleigh_shaft_branches_and_critical_speeds_match_the_closed_form() {
     assert!(c2.speed < crit(Whirl::Forward));
 }
 
-#[test]
-fn branches_keep_their_identity_through_crossings() {
-    // An overhung disk with a large polar inertia: its forward conical mode rises steeply and
-    // crosses the backward branch of the next mode.
-    let rotor = RotorBuilder::new()
+/// An overhung disk with a large polar inertia on two bearings: its forward conical mode rises
+/// steeply with speed.
+fn overhung_rotor() -> Rotor {
+    RotorBuilder::new()
         .shaft(ShaftSegment::solid(0.6, 0.04, &steel()).with_elements(8))
         .shaft(ShaftSegment::solid(0.05, 0.04, &steel()).with_elements(2))
         .disk(10, Disk::new(6.0, 0.02, 0.2))
         .support(0, LinearBearing::isotropic(2e7, 100.0).unwrap())
         .support(8, LinearBearing::isotropic(2e7, 100.0).unwrap())
         .build()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn branches_keep_their_identity_through_crossings() {
+    // An overhung disk with a large polar inertia: its forward conical mode rises steeply and
+    // crosses the backward branch of the next mode.
+    let rotor = overhung_rotor();
     let speeds = linspace(50.0, 5950.0, 60);
     let diagram = Campbell::new(&rotor)
         .speeds(speeds)
@@ -183,6 +190,12 @@ fn invalid_sweeps_are_errors() {
             .solve()
             .is_err()
     );
+    for tolerance in [0.0, -1e-10, f64::NAN] {
+        let sweep = Campbell::new(&rotor)
+            .speeds(vec![1.0])
+            .refinement(tolerance, 10);
+        assert!(matches!(sweep.solve(), Err(Error::InvalidParameter { .. })));
+    }
 }
 
 #[test]
@@ -217,4 +230,260 @@ fn degenerate_pairs_at_rest_split_into_continuous_branches() {
         2,
         "{whirls:?}"
     );
+}
+
+/// The FE model's own synchronous critical speeds of order s (ω = sΩ) of an axisymmetric rotor
+/// without supports (constraints only), undamped, from the direct eigenproblem: forward whirl
+/// x = Re(u e^{jsΩt}), y = Im(u e^{jsΩt}) (θy = Re(ψ e^{jsΩt}), θx = −Im(ψ e^{jsΩt})) turns
+/// Eq. 17 into (K − Ω²(s²M − sG_p)) w = 0 on the x–z plane coordinates w = (x, θy), backward
+/// into (K − Ω²(s²M + sG_p)) w = 0, with G_p = −T_xᵀ G T_y the polar part of G (T_x, T_y map w
+/// to (x, θy) and (y, −θx)). Solved as K⁻¹-symmetric: L⁻¹ B L⁻ᵀ z = Ω⁻² z with K = L Lᵀ.
+/// Ascending, positive speeds only.
+fn synchronous_critical_speeds(rotor: &Rotor, order: f64, forward: bool) -> Vec<f64> {
+    use nalgebra::DMatrix;
+    let dense = |m: GlobalMatrix| m.to_dense();
+    let (m, g, k) = (
+        dense(rotor.mass_matrix().unwrap()),
+        dense(rotor.gyroscopic_matrix().unwrap()),
+        dense(rotor.stiffness_matrix().unwrap()),
+    );
+    let plane: Vec<(usize, usize, f64)> = (0..rotor.n_nodes())
+        .flat_map(|n| {
+            [
+                (Dof::X.global(n), Dof::Y.global(n), 1.0),
+                (Dof::ThetaY.global(n), Dof::ThetaX.global(n), -1.0),
+            ]
+        })
+        .filter(|&(x, y, _)| {
+            assert_eq!(rotor.is_constrained(x), rotor.is_constrained(y));
+            !rotor.is_constrained(x)
+        })
+        .collect();
+    let n = plane.len();
+    let kp = DMatrix::from_fn(n, n, |i, j| k[(plane[i].0, plane[j].0)]);
+    let mp = DMatrix::from_fn(n, n, |i, j| m[(plane[i].0, plane[j].0)]);
+    let gp = DMatrix::from_fn(n, n, |i, j| -g[(plane[i].0, plane[j].1)] * plane[j].2);
+    assert!(
+        (&gp - gp.transpose()).norm() <= 1e-12 * gp.norm(),
+        "G_p symmetric"
+    );
+    let sign = if forward { -1.0 } else { 1.0 };
+    let b = mp * (order * order) + gp * (sign * order);
+    let l_inv = kp.cholesky().unwrap().l().try_inverse().unwrap();
+    let a = &l_inv * b * l_inv.transpose();
+    let a = (&a + a.transpose()) * 0.5;
+    let mut speeds: Vec<f64> = a
+        .symmetric_eigenvalues()
+        .iter()
+        .filter(|&&mu| mu > 0.0)
+        .map(|mu| 1.0 / mu.sqrt())
+        .collect();
+    speeds.sort_by(f64::total_cmp);
+    speeds
+}
+
+fn rayleigh_shaft(l: f64, d: f64, n: usize) -> Rotor {
+    RotorBuilder::new()
+        .beam_theory(BeamTheory::Rayleigh)
+        .shaft(ShaftSegment::solid(l, d, &steel()).with_elements(n))
+        .pinned(0)
+        .pinned(n)
+        .build()
+        .unwrap()
+}
+
+/// The critical speed of `whirl` and `order` in a diagram.
+#[track_caller]
+fn critical(diagram: &CampbellDiagram, whirl: Whirl, order: f64) -> CriticalSpeed {
+    let found: Vec<&CriticalSpeed> = diagram
+        .critical_speeds
+        .iter()
+        .filter(|c| c.whirl == whirl && c.order == order)
+        .collect();
+    assert_eq!(found.len(), 1, "{whirl:?}, order {order}: {found:?}");
+    *found[0]
+}
+
+#[test]
+fn critical_speeds_on_a_five_point_grid_are_the_models_own() {
+    // Pinned–pinned spinning Rayleigh shaft. Continuous closed form, from
+    // (ρA + ρIk²) ω² ∓ 2ρIk² Ω ω − EIk⁴ = a ω² ∓ b Ω ω − c = 0 at ω = sΩ:
+    // forward Ω² = c / (a s² − b s) (s = 1: EIk⁴ / (ρA − ρIk²)), backward c / (a s² + b s)
+    // (s = 1: EIk⁴ / (ρA + 3ρIk²)).
+    let (l, d) = (0.5, 0.1);
+    let (a, b, c) = rayleigh_shaft_coefficients(l, d);
+    let rotor = rayleigh_shaft(l, d, 20);
+    let sweep = |n: usize| {
+        Campbell::new(&rotor)
+            .speeds(linspace(0.0, 8000.0, n))
+            .modes(2)
+            .orders(&[1.0, 2.0])
+    };
+    let coarse = sweep(5).solve().unwrap();
+    let fine = sweep(101).solve().unwrap();
+    let linear = sweep(5).refinement(1e-10, 0).solve().unwrap();
+    assert_eq!(
+        coarse.critical_speeds.len(),
+        4,
+        "{:?}",
+        coarse.critical_speeds
+    );
+    for (whirl, forward) in [(Whirl::Forward, true), (Whirl::Backward, false)] {
+        for order in [1.0, 2.0] {
+            let reference = synchronous_critical_speeds(&rotor, order, forward)[0];
+            let sign = if forward { -1.0 } else { 1.0 };
+            let continuous = (c / (a * order * order + sign * b * order)).sqrt();
+            let (x, f, lin) = (
+                critical(&coarse, whirl, order),
+                critical(&fine, whirl, order),
+                critical(&linear, whirl, order),
+            );
+            let error = |w: f64| (w - reference).abs() / reference;
+            eprintln!(
+                "{whirl:?} {order}X: reference {reference:.10} rad/s, refined error {:.1e} \
+                 ({} solves, accuracy {:.1e}), linear {:.1e}, fine grid {:.1e}, \
+                 continuous closed form {:.1e}",
+                error(x.speed),
+                x.iterations,
+                x.accuracy,
+                error(lin.speed),
+                error(f.speed),
+                error(continuous)
+            );
+            assert!(x.refined && f.refined && !lin.refined);
+            assert!(error(x.speed) <= 1e-8 && error(f.speed) <= 1e-8);
+            assert_rel(x.speed, f.speed, 1e-9);
+            assert!(
+                x.accuracy <= 2e-10 * x.speed && (x.speed - reference).abs() <= 1e-8 * reference
+            );
+            assert_rel(x.frequency, order * x.speed, 1e-15);
+            assert!(x.iterations <= 12, "{} solves", x.iterations);
+            // The linear interpolation is biased (by the branch's curvature), within its bound.
+            assert!(error(lin.speed) > 1e-6 && (lin.speed - reference).abs() <= lin.accuracy);
+            assert_eq!(lin.accuracy, 2000.0);
+            // 20 elements: the FE model is within 2e-6 of the continuous shaft.
+            assert!(error(continuous) < 2e-6, "{}", error(continuous));
+            assert!(x.whirl_ratio.abs() > 0.999 && x.whirl_ratio.signum() == -sign);
+        }
+    }
+}
+
+#[test]
+fn an_early_stop_of_the_refinement_is_flagged_with_a_valid_bound() {
+    let rotor = rayleigh_shaft(0.5, 0.1, 20);
+    let reference = synchronous_critical_speeds(&rotor, 1.0, true)[0];
+    let forward = |tolerance: f64, max_iterations: usize| {
+        let diagram = Campbell::new(&rotor)
+            .speeds(linspace(0.0, 8000.0, 5))
+            .modes(2)
+            .refinement(tolerance, max_iterations)
+            .solve()
+            .unwrap();
+        critical(&diagram, Whirl::Forward, 1.0)
+    };
+    let x = forward(1e-10, 2);
+    assert!(!x.refined && x.iterations == 2);
+    assert!(x.accuracy < 2000.0 && (x.speed - reference).abs() <= x.accuracy);
+    // A tolerance below the rounding of ω_d stops where that rounding decides the sign change.
+    let x = forward(1e-30, 50);
+    eprintln!(
+        "tolerance 1e-30: {} solves, accuracy {:.1e}, error {:.1e}",
+        x.iterations,
+        x.accuracy / x.speed,
+        (x.speed - reference).abs() / reference
+    );
+    assert!(x.refined && x.iterations < 50, "{x:?}");
+    assert!(x.accuracy <= 1e-10 * x.speed, "{x:?}");
+    assert!((x.speed - reference).abs() <= x.accuracy);
+}
+
+#[test]
+fn crossings_exactly_at_grid_speeds_and_none() {
+    // Euler–Bernoulli shaft (no gyroscopic coupling) on anisotropic constant bearings: the
+    // frequencies do not depend on the speed, so ω_d − Ω vanishes exactly at Ω = ω_x.
+    let bearing = || {
+        LinearBearing::constant(SupportCoefficients {
+            stiffness: [[1e7, 0.0], [0.0, 2e7]],
+            damping: [[0.0; 2]; 2],
+        })
+        .unwrap()
+    };
+    let rotor = RotorBuilder::new()
+        .beam_theory(BeamTheory::EulerBernoulli)
+        .shaft(ShaftSegment::solid(0.5, 0.05, &steel()).with_elements(6))
+        .support(0, bearing())
+        .support(6, bearing())
+        .build()
+        .unwrap();
+    let at_rest = Campbell::new(&rotor)
+        .speeds(vec![0.0])
+        .modes(2)
+        .solve()
+        .unwrap();
+    let (wx, wy) = (
+        at_rest.branches[0].damped_frequency[0],
+        at_rest.branches[1].damped_frequency[0],
+    );
+    assert!(wy > 1.2 * wx);
+    for speeds in [vec![0.5 * wx, wx, 1.5 * wy], vec![wx, 1.5 * wy]] {
+        let diagram = Campbell::new(&rotor)
+            .speeds(speeds.clone())
+            .modes(2)
+            .solve()
+            .unwrap();
+        let crit = &diagram.critical_speeds;
+        assert_eq!(crit.len(), 2, "{speeds:?}: {crit:?}");
+        assert_eq!((crit[0].branch, crit[0].speed), (0, wx));
+        assert!(crit[0].refined && crit[0].accuracy == 0.0 && crit[0].iterations == 0);
+        assert_eq!(crit[1].branch, 1);
+        assert_rel(crit[1].speed, wy, 1e-12);
+        assert!(crit[1].refined && crit[1].iterations <= 3);
+        // Planar modes.
+        assert!(crit.iter().all(|c| c.whirl == Whirl::Mixed));
+    }
+    // Below the first critical speed: none.
+    let below = Campbell::new(&rotor)
+        .speeds(linspace(0.0, 0.9 * wx, 4))
+        .modes(2)
+        .solve()
+        .unwrap();
+    assert!(below.critical_speeds.is_empty());
+}
+
+#[test]
+fn coarse_and_fine_grids_give_the_same_critical_speeds_on_curved_branches() {
+    // The overhung rotor of the crossing test: its branches bend strongly with speed, so that
+    // linear interpolation on 5 speeds misses the first critical speed by 18 % (measured:
+    // 733.3 instead of 621.81 rad/s) and still by 0.5 rad/s on 60 speeds.
+    let rotor = overhung_rotor();
+    let sweep = |n: usize| {
+        Campbell::new(&rotor)
+            .speeds(linspace(50.0, 5950.0, n))
+            .modes(4)
+    };
+    let fine = sweep(60).solve().unwrap();
+    assert_eq!(fine.critical_speeds.len(), 4);
+    for n in [5, 9] {
+        let coarse = sweep(n).solve().unwrap();
+        let linear = sweep(n).refinement(1e-10, 0).solve().unwrap();
+        assert_eq!(coarse.critical_speeds.len(), 4, "{n} speeds");
+        for ((c, f), l) in coarse
+            .critical_speeds
+            .iter()
+            .zip(&fine.critical_speeds)
+            .zip(&linear.critical_speeds)
+        {
+            // Branch numbers may differ (tracked on different grids), the crossings may not.
+            assert!(c.refined && f.refined, "{c:?} {f:?}");
+            assert_rel(c.speed, f.speed, 1e-9);
+            assert_eq!(c.whirl, f.whirl);
+            assert!(
+                c.accuracy <= (1e-10 + 4.0 * f64::EPSILON) * c.speed && c.iterations <= 8,
+                "{c:?}"
+            );
+            assert!((l.speed - f.speed).abs() <= l.accuracy);
+        }
+        let first = (linear.critical_speeds[0].speed - fine.critical_speeds[0].speed).abs();
+        assert!(first > if n == 5 { 0.1 } else { 0.01 } * fine.critical_speeds[0].speed);
+    }
 }

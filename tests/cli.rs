@@ -139,10 +139,12 @@ fn modal_of_the_simply_supported_shaft_gives_the_beam_frequencies() {
                 "damping_ratio",
                 "log_dec",
                 "whirl",
+                "whirl_ratio",
                 "support_frequency",
             ],
         );
         assert!(["forward", "backward", "mixed"].contains(&m["whirl"].as_str().unwrap()));
+        assert!(number(&m["whirl_ratio"]).abs() <= 1.0);
     }
     // Distinct frequencies: each comes twice (the x-z and y-z planes).
     let mut distinct: Vec<f64> = Vec::new();
@@ -209,6 +211,7 @@ fn campbell_of_the_jeffcott_rotor_finds_the_critical_speeds() {
                 "log_dec",
                 "damping_ratio",
                 "whirl_per_speed",
+                "whirl_ratio",
             ],
         );
         for key in [
@@ -216,6 +219,7 @@ fn campbell_of_the_jeffcott_rotor_finds_the_critical_speeds() {
             "log_dec",
             "damping_ratio",
             "whirl_per_speed",
+            "whirl_ratio",
         ] {
             assert_eq!(b[key].as_array().unwrap().len(), n, "{key}");
         }
@@ -233,15 +237,29 @@ fn campbell_of_the_jeffcott_rotor_finds_the_critical_speeds() {
     let critical = json["critical_speeds"].as_array().unwrap();
     assert!(!critical.is_empty());
     for c in critical {
-        assert_keys(c, &["branch", "order", "speed", "frequency", "whirl"]);
+        assert_keys(
+            c,
+            &[
+                "branch",
+                "order",
+                "speed",
+                "frequency",
+                "whirl",
+                "whirl_ratio",
+                "refined",
+                "accuracy",
+            ],
+        );
         let (order, speed) = (number(&c["order"]), number(&c["speed"]));
+        assert_eq!(c["refined"], true);
+        assert!(number(&c["accuracy"]) <= 1e-10 * speed);
         assert!(rel(number(&c["frequency"]), order * speed, 1.0) < 1e-12);
         assert!(c["branch"].as_u64().unwrap() < 2);
     }
     for order in [1.0, 2.0] {
         assert!(
             critical.iter().any(|c| number(&c["order"]) == order
-                && rel(number(&c["speed"]), omega_1 / order, 1.0) < 1e-6),
+                && rel(number(&c["speed"]), omega_1 / order, 1.0) < 1e-9),
             "no critical speed at ω₁/{order} = {}: {critical:?}",
             omega_1 / order
         );
@@ -292,7 +310,8 @@ fn campbell_writes_missing_branch_values_as_null() {
     assert!(!missing.is_empty(), "no branch lost its mode: {branches:?}");
     for b in missing {
         assert!(b["log_dec"][1].is_null() && b["damping_ratio"][1].is_null());
-        assert!(b["damped_frequency"][0].is_number());
+        assert!(b["whirl_ratio"][1].is_null() && b["whirl_per_speed"][1] == "mixed");
+        assert!(b["damped_frequency"][0].is_number() && b["whirl_ratio"][0].is_number());
     }
 }
 

@@ -125,6 +125,18 @@ fn spinning_rayleigh_shaft_splits_into_forward_and_backward() {
     }
 }
 
+/// The mode whose damped frequency is nearest to `w`.
+fn nearest_mode(sol: &ModalSolution, w: f64) -> &Mode {
+    sol.modes
+        .iter()
+        .min_by(|x, y| {
+            (x.damped_frequency - w)
+                .abs()
+                .total_cmp(&(y.damped_frequency - w).abs())
+        })
+        .unwrap()
+}
+
 /// Total mass, transverse and polar inertia about the centre of [`rigid_rotor`].
 fn rigid_inertia(rotor: &Rotor, disk: Disk) -> (f64, f64, f64) {
     let e = &rotor.elements()[0];
@@ -156,16 +168,7 @@ fn rigid_rotor_bounce_and_gyroscopic_tilt() {
         let (fw, bw) = ((jp * w + root) / (2.0 * jt), (-jp * w + root) / (2.0 * jt));
         let f: Vec<f64> = sol.modes.iter().map(|m| m.damped_frequency).collect();
         assert_rel(f[0], bounce.min(bw), 1e-4);
-        let tilt = |target: f64| {
-            sol.modes
-                .iter()
-                .min_by(|x, y| {
-                    (x.damped_frequency - target)
-                        .abs()
-                        .total_cmp(&(y.damped_frequency - target).abs())
-                })
-                .unwrap()
-        };
+        let tilt = |target: f64| nearest_mode(&sol, target);
         assert_rel(tilt(fw).damped_frequency, fw, 1e-4);
         assert_rel(tilt(bw).damped_frequency, bw, 1e-4);
         if speed != 0.0 {
@@ -499,4 +502,187 @@ fn axisymmetric_rotors_give_the_same_modes_through_complex_coordinates() {
         assert_rel(a.stability.max_real_part, b.stability.max_real_part, 1e-6);
         assert_eq!(a.overdamped.len(), b.overdamped.len());
     }
+}
+
+/// The tilt modes of [`rigid_rotor`] (bearings at ±a from the disk) on supports of stiffness
+/// [[kxx, c], [c, kyy]], from the two-DOF model in the slopes φ = (θy, −θx):
+/// Jt φ̈x + ΩJp φ̇y + 2a²(kxx φx + c φy) = 0, Jt φ̈y − ΩJp φ̇x + 2a²(c φx + kyy φy) = 0.
+/// With φ = Φ e^{jωt} and (A, B, C) = 2a²(kxx, kyy, c):
+/// (A − Jtω²)(B − Jtω²) − C² − (ωΩJp)² = 0, i.e.
+/// Jt² ω⁴ − (Jt(A + B) + Ω²Jp²) ω² + AB − C² = 0, and Φ = (1, −(A − Jtω²)/(C + jωΩJp)).
+/// Returns (ω, whirl ratio 2 Im(Φx conj Φy)/|Φ|² relative to the spin) of both modes.
+fn rigid_tilt_closed_form(
+    (jt, jp): (f64, f64),
+    speed: f64,
+    (kxx, kyy, c): (f64, f64, f64),
+) -> [(f64, f64); 2] {
+    let arm = 0.2;
+    let (a, b, c) = (
+        2.0 * arm * arm * kxx,
+        2.0 * arm * arm * kyy,
+        2.0 * arm * arm * c,
+    );
+    let p = jt * (a + b) + speed * speed * jp * jp;
+    let disc = (p * p - 4.0 * jt * jt * (a * b - c * c)).sqrt();
+    [p - disc, p + disc].map(|w2| {
+        let w = (w2 / (2.0 * jt * jt)).sqrt();
+        let phi_y = -(a - jt * w * w) / Complex64::new(c, w * speed * jp);
+        let ratio = 2.0 * (phi_y.conj()).im / (1.0 + phi_y.norm_sqr());
+        (w, ratio * speed.signum())
+    })
+}
+
+/// The rigid rotor on undamped bearings [[kxx, c], [c, kyy]].
+fn rigid_on(kxx: f64, kyy: f64, c: f64) -> (Rotor, (f64, f64, f64)) {
+    let disk = Disk::new(10.0, 0.1, 0.2);
+    let rotor = rigid_rotor(disk, || {
+        LinearBearing::constant(SupportCoefficients {
+            stiffness: [[kxx, c], [c, kyy]],
+            damping: [[0.0; 2]; 2],
+        })
+        .unwrap()
+    });
+    let inertia = rigid_inertia(&rotor, disk);
+    (rotor, inertia)
+}
+
+/// Checks the tilt modes of [`rigid_on`] against [`rigid_tilt_closed_form`]: frequency, whirl
+/// ratio and label; the bounce modes (planar: m ẍ + K x = 0 has real shapes) are mixed.
+#[track_caller]
+fn check_rigid_whirl(kxx: f64, kyy: f64, c: f64, speed: f64, labels: [Whirl; 2]) -> [f64; 2] {
+    let (rotor, (m, jt, jp)) = rigid_on(kxx, kyy, c);
+    let sol = Modal::new(&rotor).speed(speed).modes(4).solve().unwrap();
+    let nearest = |w: f64| nearest_mode(&sol, w);
+    let mut ratios = [0.0; 2];
+    for (k, ((w, ratio), label)) in rigid_tilt_closed_form((jt, jp), speed, (kxx, kyy, c))
+        .into_iter()
+        .zip(labels)
+        .enumerate()
+    {
+        let mode = nearest(w);
+        assert_rel(mode.damped_frequency, w, 1e-5);
+        assert!(
+            (mode.whirl_ratio - ratio).abs() <= 1e-4 * ratio.abs(),
+            "tilt {k}: W = {} vs {ratio}",
+            mode.whirl_ratio
+        );
+        assert_eq!(mode.whirl, label, "tilt {k}, W = {}", mode.whirl_ratio);
+        ratios[k] = mode.whirl_ratio;
+    }
+    // Bounce: the eigenvalues of K / m, planar along K's principal axes (|W| of the order of
+    // the eigenvectors' rounding, ε (ω_max/ω)² with the stiff shaft's ω_max ≈ 9e6 rad/s).
+    let (mean, half) = (
+        0.5 * (kxx + kyy),
+        (0.25 * (kxx - kyy).powi(2) + c * c).sqrt(),
+    );
+    for k in [mean - half, mean + half] {
+        let mode = nearest((2.0 * k / m).sqrt());
+        assert_rel(mode.damped_frequency, (2.0 * k / m).sqrt(), 1e-5);
+        assert!(
+            mode.whirl_ratio.abs() < 1e-6,
+            "bounce W = {}",
+            mode.whirl_ratio
+        );
+        assert_eq!(mode.whirl, Whirl::Mixed);
+    }
+    ratios
+}
+
+#[test]
+fn anisotropic_rigid_rotor_whirl_matches_the_two_dof_closed_form() {
+    // kxx ≠ kyy, no cross-coupling: the lower tilt mode whirls backward, the upper forward
+    // (ω₁² < min(A, B)/Jt < max(A, B)/Jt < ω₂²), both elliptical; reversing the spin keeps
+    // the labels relative to it.
+    for speed in [300.0, -300.0, 50.0] {
+        let ratios = check_rigid_whirl(1e6, 2e6, 0.0, speed, [Whirl::Backward, Whirl::Forward]);
+        assert!(ratios[0] > -0.999 && ratios[1] < 0.999, "{ratios:?}");
+    }
+}
+
+#[test]
+fn cross_coupled_rigid_rotor_whirl_matches_the_two_dof_closed_form() {
+    // kxy = kyx: at low speed the tilt orbits are nearly straight lines along K's principal
+    // axes (|W| of a few per cent), still backward (lower) and forward (upper).
+    let ratios = check_rigid_whirl(1.5e6, 1.5e6, 4e5, 20.0, [Whirl::Backward, Whirl::Forward]);
+    assert!(ratios.iter().all(|r| r.abs() < 0.2), "{ratios:?}");
+    // Faster, the gyroscopic coupling dominates and the orbits round out.
+    check_rigid_whirl(1.5e6, 1.5e6, 4e5, 2000.0, [Whirl::Backward, Whirl::Forward]);
+}
+
+#[test]
+fn planar_modes_of_a_non_spinning_anisotropic_rotor_are_mixed() {
+    // Without spin the x–z and y–z planes decouple: every orbit is a straight line, and W is
+    // rounding (up to ε (ω_max/ω)² ≈ 1e-7 on the nearly rigid rotor, whose shaft modes near
+    // 9e6 rad/s are left out). A symmetric cross-coupling rotates the planes but keeps the
+    // undamped modes real.
+    let rigid = rigid_on(1e6, 2e6, 0.0).0;
+    let rotated = rigid_on(1.5e6, 1.5e6, 4e5).0;
+    let flexible = two_bearing_rotor(bearing(4e6, 0.0, 0.0, 6e6));
+    for (rotor, modes, noise) in [(&rigid, 4, 1e-6), (&rotated, 4, 1e-6), (&flexible, 8, 1e-9)] {
+        let sol = Modal::new(rotor).modes(modes).solve().unwrap();
+        assert_eq!(sol.modes.len(), modes);
+        for m in &sol.modes {
+            assert!(m.whirl_ratio.abs() < noise, "W = {}", m.whirl_ratio);
+            assert_eq!(m.whirl, Whirl::Mixed);
+        }
+    }
+}
+
+#[test]
+fn cross_coupled_flexible_rotor_is_labelled_by_its_energy_not_by_every_node() {
+    // kxy = kyx on both bearings: nearly planar orbits, and near the nodal points some orbits
+    // turn the other way than the rest of the shaft (the old every-node rule called these
+    // modes mixed). The label follows the kinetic-energy weighting, checked against a lumped
+    // version of it: (E_f − E_b)/(E_f + E_b) with E_f,b = Σ m_i R²_f,b at node i and m_i the
+    // row sums of M over the x DOFs (half of each element's mass, plus the disk).
+    let bearing = |kxx: f64, kyy: f64| {
+        LinearBearing::constant(SupportCoefficients {
+            stiffness: [[kxx, 1e6], [1e6, kyy]],
+            damping: [[0.0; 2]; 2],
+        })
+        .unwrap()
+    };
+    let rotor = RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.6, 0.04, &steel()).with_elements(6))
+        .disk(4, Disk::new(8.0, 0.05, 0.1))
+        .support(0, bearing(5e6, 5e6))
+        .support(6, bearing(4e6, 6e6))
+        .build()
+        .unwrap();
+    let m = rotor.mass_matrix().unwrap().to_dense();
+    let lumped: Vec<f64> = (0..rotor.n_nodes())
+        .map(|i| {
+            (0..rotor.n_nodes())
+                .map(|j| m[(Dof::X.global(i), Dof::X.global(j))])
+                .sum()
+        })
+        .collect();
+    assert_rel(lumped.iter().sum(), rotor.total_mass(), 1e-12);
+    let sol = Modal::new(&rotor).speed(700.0).modes(6).solve().unwrap();
+    let mut disagreeing = 0;
+    for mode in &sol.modes {
+        let (mut h, mut size) = (0.0, 0.0);
+        for (node, &mi) in mode.shape.chunks(5).zip(&lumped) {
+            h += mi * 2.0 * (node[0] * node[1].conj()).im;
+            size += mi * (node[0].norm_sqr() + node[1].norm_sqr());
+        }
+        let reference = h / size;
+        let expected = if reference > 0.0 {
+            Whirl::Forward
+        } else {
+            Whirl::Backward
+        };
+        assert_eq!(mode.whirl, expected, "W = {}", mode.whirl_ratio);
+        assert!(
+            (mode.whirl_ratio - reference).abs() < 0.1 * reference.abs(),
+            "W = {} vs lumped {reference}",
+            mode.whirl_ratio
+        );
+        let r = &mode.node_whirl_ratios;
+        assert_eq!(r.len(), rotor.n_nodes());
+        if r.iter().any(|&x| x > 0.0) && r.iter().any(|&x| x < 0.0) {
+            disagreeing += 1;
+        }
+    }
+    assert!(disagreeing >= 3, "{disagreeing} modes with both senses");
 }

@@ -15,7 +15,7 @@ pub use campbell::{Branch, Campbell, CampbellDiagram, CriticalSpeed};
 pub use harmonic::HarmonicResponse;
 pub use modal::{
     EigenSolver, Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, STABILITY_MARGIN,
-    Stability, SupportPolicy, Whirl,
+    Stability, SupportPolicy, WHIRL_RATIO_TOLERANCE, Whirl,
 };
 pub use statics::{ConstraintReaction, NodalLoad, StaticSolution, StaticSupportModel, Statics};
 pub use transient::{SupportDynamics, TimeHistory, TimeResponse, TransientStart};

@@ -17,11 +17,35 @@
 //! per DOF, `S` a Parlett–Reinsch balancing of the support states), which keeps the low
 //! eigenvalues of fine meshes accurate.
 //!
-//! **Whirl.** At node i, the orbit of a mode is `x = Re(X e^{λt})`, `y = Re(Y e^{λt})`; its sense
-//! is the sign of `h_i = Im(X_i conj(Y_i))` (positive: counter-clockwise about +z). A mode is
-//! [`Whirl::Forward`] if every node with a non-degenerate orbit turns with the spin,
-//! [`Whirl::Backward`] if every such node turns against it, else [`Whirl::Mixed`]. At Ω = 0 the
-//! reference is +z.
+//! **Whirl.** At node i, the orbit of a mode is `x = Re(X_i e^{λt})`, `y = Re(Y_i e^{λt})`, an
+//! ellipse of forward (counter-clockwise) and backward circles of radii `R_f,b = |X_i ± jY_i|/2`;
+//! its signed sense is `h_i = Im(X_i conj(Y_i)) = R_f² − R_b²` and its whirl ratio
+//!
+//! ```text
+//! r_i = 2 h_i / (|X_i|² + |Y_i|²) = (R_f² − R_b²) / (R_f² + R_b²)   ∈ [−1, 1]
+//! ```
+//!
+//! (+1: circular, counter-clockwise about +z; −1: circular, clockwise; 0: a straight line).
+//! One small orbit near a nodal point may turn the other way than the rest of the shaft, so the
+//! mode's label comes from the **kinetic-energy-weighted whirl ratio** of the whole shaft,
+//!
+//! ```text
+//! W = ω L_z / (2 T) = 2 Im(Vᴴ M_t U) / (Uᴴ M_t U + Vᴴ M_t V)   ∈ [−1, 1],
+//! ```
+//!
+//! with `L_z` the cycle-averaged angular momentum about z and `T` the cycle-averaged kinetic
+//! energy of the translational motion, both of the interpolated displacement field: `U` are the
+//! x–z plane coordinates `(x, θy)` of every node, `V` the y–z ones `(y, −θx)`, and `M_t` the
+//! translational mass of one plane, i.e. per shaft element the plane block of ρA∫NᵀN dz (Eq. 4,
+//! [`ShaftElement::translational_mass_matrix`](crate::ShaftElement::translational_mass_matrix),
+//! the same in both planes) plus the masses of disks and point masses at their nodes (rotary
+//! inertia is rotational energy and not counted). `M_t` is positive semi-definite, so
+//! |W| ≤ 1 by Cauchy–Schwarz; with a lumped (diagonal) `M_t`, W is the average of the `r_i`
+//! weighted by each node's share of the kinetic energy. Relative to the spin (multiplied by
+//! sign Ω; at Ω = 0 the reference is +z), a mode is [`Whirl::Forward`] if W >
+//! [`WHIRL_RATIO_TOLERANCE`], [`Whirl::Backward`] if W < −[`WHIRL_RATIO_TOLERANCE`], else
+//! [`Whirl::Mixed`] (planar modes, or forward and backward motion in balance). [`Mode`] keeps W
+//! and the per-node `r_i`.
 //!
 //! **Frequency-dependent supports** (errata E6) follow a [`SupportPolicy`].
 
@@ -29,7 +53,7 @@ use super::axisymmetric::Pairing;
 use super::partial::SparseLateralSystem;
 use super::system::{LateralSystem, SupportEvaluation, SupportTerms, support_terms};
 use crate::error::{Error, Result, finite, positive};
-use crate::model::{DOF_PER_NODE, DofSelection, GlobalMatrix, Rotor, SupportAt};
+use crate::model::{DOF_PER_NODE, Dof, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use faer::Mat;
 use num_complex::Complex64;
 
@@ -42,6 +66,17 @@ pub const REAL_ROOT_TOLERANCE: f64 = 1e-3;
 /// Relative growth rate Re λ / |λ| below which an eigenvalue counts as neutral, not unstable:
 /// the eigensolver's resolution on stiff models is about 1e-7 of |λ|.
 pub const STABILITY_MARGIN: f64 = 1e-6;
+
+/// A mode whose kinetic-energy-weighted whirl ratio satisfies |W| ≤ this is [`Whirl::Mixed`]
+/// (module docs). Planar modes come out with |W| at the level of the eigenvectors' rounding,
+/// which grows like ε·(ω_max/ω)² with the ratio of the model's highest frequency to the mode's:
+/// measured 1e-7 for the bounce modes of a nearly rigid rotor (ω_max/ω ≈ 2·10⁴), below 1e-9
+/// for ordinary meshes. 1e-4 stays far above that noise and is the whirl ratio of an ellipse with
+/// semi-axes in the ratio 5·10⁻⁵, a straight line for any practical purpose. The ellipticity of
+/// a spinning rotor on anisotropic or cross-coupled supports grows in proportion to Ω from 0
+/// (measured: W ≈ 5·10⁻⁴ at 50 rad/s for a flexible rotor with k_xy = k_yx = 3e6 N/m), so only
+/// the lowest speeds of such a rotor give mixed labels.
+pub const WHIRL_RATIO_TOLERANCE: f64 = 1e-4;
 
 /// How frequency-dependent supports are evaluated in a modal analysis (errata E6, E14).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -73,14 +108,16 @@ pub enum EigenSolver {
     ShiftInvert,
 }
 
-/// Whirl direction of a mode relative to the spin.
+/// Whirl direction of a mode relative to the spin, by the sign of its kinetic-energy-weighted
+/// whirl ratio W ([`Mode::whirl_ratio`], module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Whirl {
-    /// Orbits turn with the spin at every node.
+    /// The motion turns with the spin: W > [`WHIRL_RATIO_TOLERANCE`].
     Forward,
-    /// Orbits turn against the spin at every node.
+    /// The motion turns against the spin: W < −[`WHIRL_RATIO_TOLERANCE`].
     Backward,
-    /// Orbits turn both ways along the shaft, or are degenerate (straight lines).
+    /// Planar (straight-line orbits), or forward and backward whirl in balance:
+    /// |W| ≤ [`WHIRL_RATIO_TOLERANCE`].
     Mixed,
 }
 
@@ -108,8 +145,15 @@ pub struct Mode {
     pub damping_ratio: f64,
     /// Logarithmic decrement δ = −2π Re λ / Im λ \[-\].
     pub log_dec: f64,
-    /// Whirl direction.
+    /// Whirl direction: the sign of [`Mode::whirl_ratio`], or mixed near zero.
     pub whirl: Whirl,
+    /// Kinetic-energy-weighted whirl ratio W = ω L_z / (2T) of the translational motion,
+    /// relative to the spin, in \[−1, 1\] \[-\]: +1 pure forward circular, −1 pure backward
+    /// circular, 0 planar or balanced (module docs).
+    pub whirl_ratio: f64,
+    /// Whirl ratio of the orbit at each node, r_i = 2 Im(X_i conj(Y_i)) / (|X_i|² + |Y_i|²),
+    /// relative to the spin, in \[−1, 1\] \[-\] (0 at a node that does not translate).
+    pub node_whirl_ratios: Vec<f64>,
     /// Frequency at which the frequency-dependent supports were evaluated for this mode
     /// \[rad/s\] (`None` if no support depends on frequency outside an exact model).
     pub support_frequency: Option<f64>,
@@ -485,6 +529,7 @@ impl PreparedModal<'_> {
         support_frequency: Option<f64>,
     ) -> (Vec<Mode>, Vec<f64>) {
         let rotor = self.rotor;
+        let mass = PlaneMass::new(rotor);
         let mut modes = Vec::new();
         let mut overdamped = Vec::new();
         for (k, &lambda) in pairs.values.iter().enumerate() {
@@ -500,13 +545,16 @@ impl PreparedModal<'_> {
                 .collect();
             let shape = normalized_shape(&self.free.expand_vector(&local, rotor.n_dofs()));
             let (re, im) = (lambda.re, lambda.im);
+            let (whirl, whirl_ratio, node_whirl_ratios) = mass.whirl(&shape, speed);
             modes.push(Mode {
                 eigenvalue: lambda,
                 damped_frequency: im,
                 natural_frequency: lambda.norm(),
                 damping_ratio: -re / lambda.norm(),
                 log_dec: -2.0 * std::f64::consts::PI * re / im,
-                whirl: whirl(&shape, speed),
+                whirl,
+                whirl_ratio,
+                node_whirl_ratios,
                 support_frequency,
                 shape,
             });
@@ -528,33 +576,96 @@ fn normalized_shape(shape: &[Complex64]) -> Vec<Complex64> {
     shape.iter().map(|v| v / pivot).collect()
 }
 
-/// Whirl direction from the orbit sense at each node (module docs).
-pub(crate) fn whirl(shape: &[Complex64], speed: f64) -> Whirl {
-    let spin = if speed < 0.0 { -1.0 } else { 1.0 };
-    let orbits: Vec<(f64, f64)> = shape
-        .chunks(DOF_PER_NODE)
-        .map(|node| {
-            let (x, y) = (node[0], node[1]);
-            ((x * y.conj()).im, x.norm_sqr() + y.norm_sqr())
-        })
-        .collect();
-    let largest = orbits.iter().map(|o| o.1).fold(0.0, f64::max);
-    let (mut with, mut against) = (false, false);
-    for (h, size) in orbits {
-        // Ignore nodes near an orbit node and nearly straight-line orbits.
-        if size <= 1e-6 * largest || h.abs() <= 1e-6 * size {
-            continue;
+/// The translational mass of one bending plane, for the whirl ratio (module docs): per shaft
+/// element the plane block `(w_a, ψ_a, w_b, ψ_b)` of ρA∫NᵀN dz, per node the masses of disks and
+/// point masses.
+struct PlaneMass {
+    elements: Vec<[[f64; 4]; 4]>,
+    nodes: Vec<f64>,
+}
+
+/// The x–z plane coordinates `(x, θy)` of a node within an element's ten DOFs.
+const PLANE: [usize; 2] = [Dof::X as usize, Dof::ThetaY as usize];
+
+impl PlaneMass {
+    fn new(rotor: &Rotor) -> Self {
+        let elements = rotor
+            .elements()
+            .iter()
+            .map(|e| {
+                let m = e.translational_mass_matrix();
+                let dof = |i: usize| (i / 2) * DOF_PER_NODE + PLANE[i % 2];
+                std::array::from_fn(|i| std::array::from_fn(|j| m[(dof(i), dof(j))]))
+            })
+            .collect();
+        let mut nodes = vec![0.0; rotor.n_nodes()];
+        for d in rotor.disks() {
+            nodes[d.node] += d.item.mass;
         }
-        if h * spin > 0.0 {
-            with = true;
-        } else {
-            against = true;
+        for p in rotor.point_masses() {
+            nodes[p.node] += p.item.mass;
         }
+        Self { elements, nodes }
     }
-    match (with, against) {
-        (true, false) => Whirl::Forward,
-        (false, true) => Whirl::Backward,
-        _ => Whirl::Mixed,
+
+    /// Whirl label, weighted ratio W and per-node ratios r_i of `shape`, relative to the spin.
+    fn whirl(&self, shape: &[Complex64], speed: f64) -> (Whirl, f64, Vec<f64>) {
+        let spin = if speed < 0.0 { -1.0 } else { 1.0 };
+        // Plane coordinates of each node: u = (x, θy), v = (y, −θx).
+        let plane = |node: &[Complex64]| {
+            (
+                [node[Dof::X as usize], node[Dof::ThetaY as usize]],
+                [node[Dof::Y as usize], -node[Dof::ThetaX as usize]],
+            )
+        };
+        let nodes: Vec<_> = shape.chunks(DOF_PER_NODE).map(plane).collect();
+        // Im(Vᴴ M U) = vrᵀ M ui − viᵀ M ur and Uᴴ M U + Vᴴ M V, in real arithmetic.
+        let (mut cross, mut energy) = (0.0, 0.0);
+        let dot = |a: &[f64; 4], b: &[f64; 4]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        for (e, m) in self.elements.iter().enumerate() {
+            let (Some(a), Some(b)) = (nodes.get(e), nodes.get(e + 1)) else {
+                continue;
+            };
+            let part = |f: fn(&Complex64) -> f64, w: [Complex64; 2], z: [Complex64; 2]| {
+                [f(&w[0]), f(&w[1]), f(&z[0]), f(&z[1])]
+            };
+            let (ur, ui) = (part(|c| c.re, a.0, b.0), part(|c| c.im, a.0, b.0));
+            let (vr, vi) = (part(|c| c.re, a.1, b.1), part(|c| c.im, a.1, b.1));
+            let times = |x: &[f64; 4]| m.map(|row| dot(&row, x));
+            let (mur, mui) = (times(&ur), times(&ui));
+            cross += dot(&vr, &mui) - dot(&vi, &mur);
+            energy +=
+                dot(&ur, &mur) + dot(&ui, &mui) + dot(&vr, &times(&vr)) + dot(&vi, &times(&vi));
+        }
+        for ((u, v), &m) in nodes.iter().zip(&self.nodes) {
+            cross += m * (v[0].conj() * u[0]).im;
+            energy += m * (u[0].norm_sqr() + v[0].norm_sqr());
+        }
+        // |W| ≤ 1 by Cauchy–Schwarz; the clamp removes rounding beyond it.
+        let ratio = if energy > 0.0 {
+            (spin * 2.0 * cross / energy).clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
+        let node_ratios = nodes
+            .iter()
+            .map(|(u, v)| {
+                let size = u[0].norm_sqr() + v[0].norm_sqr();
+                if size > 0.0 {
+                    (spin * 2.0 * (u[0] * v[0].conj()).im / size).clamp(-1.0, 1.0)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let whirl = if ratio > WHIRL_RATIO_TOLERANCE {
+            Whirl::Forward
+        } else if ratio < -WHIRL_RATIO_TOLERANCE {
+            Whirl::Backward
+        } else {
+            Whirl::Mixed
+        };
+        (whirl, ratio, node_ratios)
     }
 }
 

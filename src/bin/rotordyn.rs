@@ -368,6 +368,7 @@ struct ModeOutput {
     damping_ratio: Option<f64>,
     log_dec: Option<f64>,
     whirl: &'static str,
+    whirl_ratio: Option<f64>,
     support_frequency: Option<f64>,
 }
 
@@ -397,6 +398,7 @@ struct BranchOutput {
     log_dec: Vec<Option<f64>>,
     damping_ratio: Vec<Option<f64>>,
     whirl_per_speed: Vec<&'static str>,
+    whirl_ratio: Vec<Option<f64>>,
 }
 
 #[derive(Serialize)]
@@ -406,6 +408,9 @@ struct CriticalSpeedOutput {
     speed: Option<f64>,
     frequency: Option<f64>,
     whirl: &'static str,
+    whirl_ratio: Option<f64>,
+    refined: bool,
+    accuracy: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -594,6 +599,7 @@ fn modal_output(policy: Policy, solution: &ModalSolution) -> ModalOutput {
                 damping_ratio: json_number(m.damping_ratio),
                 log_dec: json_number(m.log_dec),
                 whirl: m.whirl.name(),
+                whirl_ratio: json_number(m.whirl_ratio),
                 support_frequency: m.support_frequency.and_then(json_number),
             })
             .collect(),
@@ -620,6 +626,7 @@ fn campbell_output(orders: &[f64], policy: Policy, diagram: &CampbellDiagram) ->
                 log_dec: json_numbers(&b.log_dec),
                 damping_ratio: json_numbers(&b.damping_ratio),
                 whirl_per_speed: b.whirl_per_speed.iter().map(|w| w.name()).collect(),
+                whirl_ratio: json_numbers(&b.whirl_ratio),
             })
             .collect(),
         critical_speeds: diagram
@@ -631,6 +638,9 @@ fn campbell_output(orders: &[f64], policy: Policy, diagram: &CampbellDiagram) ->
                 speed: json_number(c.speed),
                 frequency: json_number(c.frequency),
                 whirl: c.whirl.name(),
+                whirl_ratio: json_number(c.whirl_ratio),
+                refined: c.refined,
+                accuracy: json_number(c.accuracy),
             })
             .collect(),
         stability_threshold: diagram.stability_threshold.and_then(json_number),

@@ -7,8 +7,9 @@ use crate::model::DOF_PER_NODE;
 use num_complex::Complex64;
 
 /// Orbits with |R_f² − R_b²| ≤ this × (|X|² + |Y|²) count as straight lines
-/// ([`OrbitWhirl::Straight`]); the same threshold as the whirl of modes
-/// ([`Mode::whirl`](crate::analysis::Mode::whirl)).
+/// ([`OrbitWhirl::Straight`]), i.e. a whirl ratio |r| ≤ 2·10⁻⁶; modes use the energy-weighted
+/// ratio of the whole shaft against
+/// [`WHIRL_RATIO_TOLERANCE`](crate::analysis::modal::WHIRL_RATIO_TOLERANCE).
 pub const STRAIGHT_TOLERANCE: f64 = 1e-6;
 
 /// Summary of a sampled orbit (x(t), y(t)) at a node.
