@@ -18,7 +18,7 @@ pub use harmonic::HarmonicResponse;
 pub use modal::{
     AUTO_DENSE_LIMIT, DEFAULT_MAX_DAMPING_RATIO, DEFAULT_MEMORY_LIMIT, EigenSolver, Modal,
     ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, RESIDUAL_TOLERANCE, STABILITY_MARGIN,
-    Stability, SupportPolicy, Whirl,
+    Stability, SupportPolicy, WHIRL_RATIO_TOLERANCE, Whirl,
 };
 pub use statics::{ConstraintReaction, NodalLoad, StaticSolution, StaticSupportModel, Statics};
 pub use transient::{SupportDynamics, TimeHistory, TimeResponse, TransientStart};
