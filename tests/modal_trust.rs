@@ -424,3 +424,21 @@ fn large_model_solves_through_the_sparse_path_by_default() {
         assert!((f.damped_frequency / c.damped_frequency - 1.0).abs() < 1e-4);
     }
 }
+
+#[test]
+fn stability_verdict_covers_every_eigenvalue_not_only_the_reported_modes() {
+    // The paper rotor's exact AMB loop is unstable (errata E14) through modes above the two
+    // lowest: asking for two modes must not hide it.
+    let rotor = paper::rotor(3.0).unwrap();
+    let all = Modal::new(&rotor).speed(838.0).all_modes().solve().unwrap();
+    let two = Modal::new(&rotor).speed(838.0).modes(2).solve().unwrap();
+    assert_eq!(two.modes.len(), 2);
+    assert!(!all.stability.stable && !two.stability.stable);
+    assert!(two.stability.complete && two.stability.reliable);
+    assert_eq!(two.stability.max_real_part, all.stability.max_real_part);
+    assert!(
+        two.modes
+            .iter()
+            .all(|m| m.eigenvalue.re < two.stability.max_real_part)
+    );
+}

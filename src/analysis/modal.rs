@@ -493,6 +493,52 @@ struct RealRoot {
     residual: f64,
 }
 
+/// The modes of one evaluation of the supports ([`PreparedModal::modes_of`]).
+struct Evaluation {
+    modes: Vec<Mode>,
+    heavily_damped: Vec<Mode>,
+    roots: Vec<RealRoot>,
+    /// Whether every eigenvalue was computed.
+    complete: bool,
+    verdict: Verdict,
+}
+
+/// The stability verdict over a set of eigenvalues (each mode stands for its pair).
+#[derive(Debug, Clone, Copy)]
+struct Verdict {
+    max_real_part: f64,
+    stable: bool,
+    /// Backward error of the deciding eigenpair, the one with the largest
+    /// Re λ − [`STABILITY_MARGIN`]·max(|λ|, 1).
+    residual: f64,
+}
+
+impl Verdict {
+    fn of<'m>(modes: impl IntoIterator<Item = &'m Mode>, roots: &[RealRoot]) -> Self {
+        let excess = |v: Complex64| v.re - STABILITY_MARGIN * v.norm().max(1.0);
+        let all = modes.into_iter().map(|m| (m.eigenvalue, m.residual)).chain(
+            roots
+                .iter()
+                .map(|r| (Complex64::new(r.value, 0.0), r.residual)),
+        );
+        let mut verdict = Verdict {
+            max_real_part: f64::NEG_INFINITY,
+            stable: true,
+            residual: 0.0,
+        };
+        let mut worst = f64::NEG_INFINITY;
+        for (v, r) in all {
+            verdict.max_real_part = verdict.max_real_part.max(v.re);
+            if excess(v) > worst {
+                worst = excess(v);
+                verdict.residual = r;
+            }
+        }
+        verdict.stable = worst <= 0.0;
+        verdict
+    }
+}
+
 impl PreparedModal<'_> {
     /// The eigensolver in use ([`EigenSolver::Auto`] resolved).
     pub fn solver(&self) -> EigenSolver {
@@ -537,9 +583,15 @@ impl PreparedModal<'_> {
             .any(|s| s.support.is_frequency_dependent() && !dynamic(s));
         let base_frequency = any_frequency_dependent.then_some(start);
         let terms = support_terms(self.rotor, &self.free, evaluate(start))?;
-        let (mut modes, mut heavily_damped, roots, complete) =
-            self.modes_of(speed, &terms, base_frequency, cfg.modes)?;
+        let Evaluation {
+            mut modes,
+            mut heavily_damped,
+            roots,
+            complete,
+            mut verdict,
+        } = self.modes_of(speed, &terms, base_frequency, cfg.modes)?;
         if iterate {
+            // Each mode at its own support frequency: the verdict covers these modes.
             modes = modes
                 .iter()
                 .map(|m| self.match_mode_frequency(speed, m, &evaluate))
@@ -551,32 +603,8 @@ impl PreparedModal<'_> {
             heavily_damped.extend(damped);
             modes.sort_by(|a, b| a.damped_frequency.total_cmp(&b.damped_frequency));
             heavily_damped.sort_by(|a, b| a.damped_frequency.total_cmp(&b.damped_frequency));
+            verdict = Verdict::of(modes.iter().chain(&heavily_damped), &roots);
         }
-        // Every eigenvalue with its residual: both members of each pair, and the real roots.
-        let all = modes
-            .iter()
-            .chain(&heavily_damped)
-            .map(|m| (m.eigenvalue, m.residual))
-            .chain(
-                roots
-                    .iter()
-                    .map(|r| (Complex64::new(r.value, 0.0), r.residual)),
-            );
-        let excess = |v: Complex64| v.re - STABILITY_MARGIN * v.norm().max(1.0);
-        let deciding = all.max_by(|a, b| excess(a.0).total_cmp(&excess(b.0)));
-        let (max_real_part, stable, residual) = match deciding {
-            Some((v, r)) => (
-                modes
-                    .iter()
-                    .chain(&heavily_damped)
-                    .map(|m| m.eigenvalue.re)
-                    .chain(roots.iter().map(|r| r.value))
-                    .fold(f64::NEG_INFINITY, f64::max),
-                excess(v) <= 0.0,
-                r,
-            ),
-            None => (f64::NEG_INFINITY, true, 0.0),
-        };
         let least_damped = modes
             .iter()
             .enumerate()
@@ -589,34 +617,35 @@ impl PreparedModal<'_> {
             overdamped: roots.iter().map(|r| r.value).collect(),
             solver: self.solver,
             stability: Stability {
-                max_real_part,
-                stable,
+                max_real_part: verdict.max_real_part,
+                stable: verdict.stable,
                 least_damped,
                 complete: complete && !iterate,
-                residual,
-                reliable: residual <= RESIDUAL_TOLERANCE,
+                residual: verdict.residual,
+                reliable: verdict.residual <= RESIDUAL_TOLERANCE,
             },
         })
     }
 
     /// The `wanted` lowest modes with ζ ≤ the limit, the heavily damped pairs and the real
-    /// roots at one evaluation of the supports, and whether every eigenvalue was computed.
-    /// The shift-invert solver asks for more eigenvalues until enough modes pass the filter.
+    /// roots at one evaluation of the supports, whether every eigenvalue was computed, and the
+    /// stability verdict over all computed eigenvalues. The shift-invert solver asks for more
+    /// eigenvalues until enough modes pass the filter.
     fn modes_of(
         &self,
         speed: f64,
         terms: &SupportTerms,
         support_frequency: Option<f64>,
         wanted: usize,
-    ) -> Result<(Vec<Mode>, Vec<Mode>, Vec<RealRoot>, bool)> {
+    ) -> Result<Evaluation> {
         let mut count = wanted.saturating_mul(2).saturating_add(8);
         loop {
             let pairs = self.eigenpairs(speed, terms, count)?;
-            let (mut modes, roots) = self.classify(speed, terms, &pairs, support_frequency);
-            let (kept, mut damped): (Vec<Mode>, Vec<Mode>) = modes
-                .drain(..)
+            let (modes, roots) = self.classify(speed, terms, &pairs, support_frequency);
+            let verdict = Verdict::of(&modes, &roots);
+            let (mut kept, mut damped): (Vec<Mode>, Vec<Mode>) = modes
+                .into_iter()
                 .partition(|m| m.damping_ratio <= self.config.max_damping_ratio);
-            let mut kept = kept;
             let enough = kept.len() >= wanted || pairs.complete || pairs.values.len() < count;
             if enough {
                 if kept.len() > wanted {
@@ -625,7 +654,13 @@ impl PreparedModal<'_> {
                     kept.truncate(wanted);
                     damped.retain(|m| m.damped_frequency <= last);
                 }
-                return Ok((kept, damped, roots, pairs.complete));
+                return Ok(Evaluation {
+                    modes: kept,
+                    heavily_damped: damped,
+                    roots,
+                    complete: pairs.complete,
+                    verdict,
+                });
             }
             count = count.saturating_mul(2);
         }

@@ -2,7 +2,7 @@
 //!
 //! Both solvers work on the flexibility form `(K − σM)⁻¹ M φ = φ/(ω² − σ)` with sparse factors
 //! (σ = 0 unless K is singular): small models take all its eigenvalues from the dense matrix,
-//! large ones the lowest by the Arnoldi iteration (see [`EigenSolver`](crate::EigenSolver)).
+//! large ones the lowest by the Arnoldi iteration (see [`EigenSolver`]).
 //! Either way each ω² is accurate relative to itself, however wide the spectrum of a fine
 //! mesh. Mode shapes are mass-normalized (`φᵀ M φ = 1`). Supports enter with their stiffness at a chosen frequency;
 //! only the symmetric part of K is used (the skew part of cross-coupled or non-collocated
