@@ -482,8 +482,25 @@ pub struct PreparedModal<'a> {
 struct Eigenpairs {
     values: Vec<Complex64>,
     vectors: Mat<Complex64>,
+    /// Backward error of each pair.
+    residuals: Vec<f64>,
     /// Whether `values` are all eigenvalues of the system.
     complete: bool,
+}
+
+/// An oscillatory eigenvalue (Im λ > 0, standing for its pair) before its mode is formed.
+#[derive(Debug, Clone, Copy)]
+struct Candidate {
+    /// Column of the pair in [`Eigenpairs::vectors`].
+    index: usize,
+    eigenvalue: Complex64,
+    residual: f64,
+}
+
+impl Candidate {
+    fn damping_ratio(&self) -> f64 {
+        -self.eigenvalue.re / self.eigenvalue.norm()
+    }
 }
 
 /// A real eigenvalue and its backward error.
@@ -514,9 +531,10 @@ struct Verdict {
 }
 
 impl Verdict {
-    fn of<'m>(modes: impl IntoIterator<Item = &'m Mode>, roots: &[RealRoot]) -> Self {
+    /// The verdict over oscillatory eigenvalues with their backward errors and real roots.
+    fn of(pairs: impl IntoIterator<Item = (Complex64, f64)>, roots: &[RealRoot]) -> Self {
         let excess = |v: Complex64| v.re - STABILITY_MARGIN * v.norm().max(1.0);
-        let all = modes.into_iter().map(|m| (m.eigenvalue, m.residual)).chain(
+        let all = pairs.into_iter().chain(
             roots
                 .iter()
                 .map(|r| (Complex64::new(r.value, 0.0), r.residual)),
@@ -603,7 +621,13 @@ impl PreparedModal<'_> {
             heavily_damped.extend(damped);
             modes.sort_by(|a, b| a.damped_frequency.total_cmp(&b.damped_frequency));
             heavily_damped.sort_by(|a, b| a.damped_frequency.total_cmp(&b.damped_frequency));
-            verdict = Verdict::of(modes.iter().chain(&heavily_damped), &roots);
+            verdict = Verdict::of(
+                modes
+                    .iter()
+                    .chain(&heavily_damped)
+                    .map(|m| (m.eigenvalue, m.residual)),
+                &roots,
+            );
         }
         let least_damped = modes
             .iter()
@@ -641,22 +665,31 @@ impl PreparedModal<'_> {
         let mut count = wanted.saturating_mul(2).saturating_add(8);
         loop {
             let pairs = self.eigenpairs(speed, terms, count)?;
-            let (modes, roots) = self.classify(speed, terms, &pairs, support_frequency);
-            let verdict = Verdict::of(&modes, &roots);
-            let (mut kept, mut damped): (Vec<Mode>, Vec<Mode>) = modes
+            let (candidates, roots) = Self::classify(&pairs);
+            let verdict = Verdict::of(
+                candidates.iter().map(|c| (c.eigenvalue, c.residual)),
+                &roots,
+            );
+            let (mut kept, mut damped): (Vec<Candidate>, Vec<Candidate>) = candidates
                 .into_iter()
-                .partition(|m| m.damping_ratio <= self.config.max_damping_ratio);
+                .partition(|c| c.damping_ratio() <= self.config.max_damping_ratio);
             let enough = kept.len() >= wanted || pairs.complete || pairs.values.len() < count;
             if enough {
                 if kept.len() > wanted {
                     // Heavily damped pairs above the last reported mode are of no interest.
-                    let last = kept[wanted - 1].damped_frequency;
+                    let last = kept[wanted - 1].eigenvalue.im;
                     kept.truncate(wanted);
-                    damped.retain(|m| m.damped_frequency <= last);
+                    damped.retain(|c| c.eigenvalue.im <= last);
                 }
+                // Shapes and whirl only for the modes reported.
+                let modes_of = |list: Vec<Candidate>| -> Vec<Mode> {
+                    list.iter()
+                        .map(|c| self.mode(speed, &pairs, c, support_frequency))
+                        .collect()
+                };
                 return Ok(Evaluation {
-                    modes: kept,
-                    heavily_damped: damped,
+                    modes: modes_of(kept),
+                    heavily_damped: modes_of(damped),
                     roots,
                     complete: pairs.complete,
                     verdict,
@@ -679,9 +712,10 @@ impl PreparedModal<'_> {
             let terms = support_terms(self.rotor, &self.free, evaluate(omega))?;
             let count = cfg.modes.saturating_mul(2).saturating_add(8);
             let pairs = self.eigenpairs(speed, &terms, count)?;
-            let (modes, _) = self.classify(speed, &terms, &pairs, Some(omega));
-            modes
-                .into_iter()
+            let (candidates, _) = Self::classify(&pairs);
+            candidates
+                .iter()
+                .map(|c| self.mode(speed, &pairs, c, Some(omega)))
                 .max_by(|a, b| {
                     mac(&a.shape, &previous.shape).total_cmp(&mac(&b.shape, &previous.shape))
                 })
@@ -729,73 +763,78 @@ impl PreparedModal<'_> {
     fn eigenpairs(&self, speed: f64, terms: &SupportTerms, count: usize) -> Result<Eigenpairs> {
         let matrices = &self.matrices;
         if self.solver == EigenSolver::Dense {
-            let (values, vectors) = matrices.all_eigenpairs(speed, terms)?;
+            let system = matrices.all_eigenpairs(speed, terms)?;
             return Ok(Eigenpairs {
-                values,
-                vectors,
+                values: system.values,
+                vectors: system.shapes,
+                residuals: system.residuals,
                 complete: true,
             });
         }
-        let (values, vectors) = matrices.lowest(speed, terms, count, self.config.memory_limit)?;
-        let complete = values.len() == 2 * matrices.n() + terms.n_states();
+        let system = matrices.lowest(speed, terms, count, self.config.memory_limit)?;
+        let complete = system.values.len() == 2 * matrices.n() + terms.n_states();
         Ok(Eigenpairs {
-            values,
-            vectors,
+            values: system.values,
+            vectors: system.shapes,
+            residuals: system.residuals,
             complete,
         })
     }
 
-    /// Splits eigenpairs into oscillatory modes (sorted by damped frequency) and real roots,
-    /// each with its backward error.
-    fn classify(
-        &self,
-        speed: f64,
-        terms: &SupportTerms,
-        pairs: &Eigenpairs,
-        support_frequency: Option<f64>,
-    ) -> (Vec<Mode>, Vec<RealRoot>) {
-        let rotor = self.rotor;
-        let matrices = &self.matrices;
-        let mass = &self.plane_mass;
-        let mut modes = Vec::new();
+    /// Splits eigenpairs into oscillatory candidates (one per conjugate pair, sorted by damped
+    /// frequency) and real roots, each with its backward error.
+    fn classify(pairs: &Eigenpairs) -> (Vec<Candidate>, Vec<RealRoot>) {
+        let mut candidates = Vec::new();
         let mut roots = Vec::new();
-        for (k, &lambda) in pairs.values.iter().enumerate() {
+        for (index, (&lambda, &residual)) in pairs.values.iter().zip(&pairs.residuals).enumerate() {
             let real =
                 lambda.im.abs() <= REAL_ROOT_TOLERANCE * lambda.norm().max(f64::MIN_POSITIVE);
-            if !real && lambda.im < 0.0 {
-                continue;
-            }
-            let local: Vec<Complex64> = (0..self.free.len())
-                .map(|i| pairs.vectors[(i, k)])
-                .collect();
-            let residual = matrices.residual(speed, terms, lambda, &local);
             if real {
                 roots.push(RealRoot {
                     value: lambda.re,
                     residual,
                 });
-                continue;
+            } else if lambda.im > 0.0 {
+                candidates.push(Candidate {
+                    index,
+                    eigenvalue: lambda,
+                    residual,
+                });
             }
-            let shape = normalized_shape(&self.free.expand_vector(&local, rotor.n_dofs()));
-            let (re, im) = (lambda.re, lambda.im);
-            let (whirl, whirl_ratio, node_whirl_ratios) = mass.whirl(&shape, speed);
-            modes.push(Mode {
-                eigenvalue: lambda,
-                damped_frequency: im,
-                natural_frequency: lambda.norm(),
-                damping_ratio: -re / lambda.norm(),
-                log_dec: -2.0 * std::f64::consts::PI * re / im,
-                whirl,
-                whirl_ratio,
-                node_whirl_ratios,
-                support_frequency,
-                residual,
-                shape,
-            });
         }
-        modes.sort_by(|a, b| a.damped_frequency.total_cmp(&b.damped_frequency));
+        candidates.sort_by(|a, b| a.eigenvalue.im.total_cmp(&b.eigenvalue.im));
         roots.sort_by(|a, b| b.value.total_cmp(&a.value));
-        (modes, roots)
+        (candidates, roots)
+    }
+
+    /// The mode of one candidate: its shape (normalized), whirl and derived quantities.
+    fn mode(
+        &self,
+        speed: f64,
+        pairs: &Eigenpairs,
+        candidate: &Candidate,
+        support_frequency: Option<f64>,
+    ) -> Mode {
+        let local: Vec<Complex64> = (0..self.free.len())
+            .map(|i| pairs.vectors[(i, candidate.index)])
+            .collect();
+        let shape = normalized_shape(&self.free.expand_vector(&local, self.rotor.n_dofs()));
+        let lambda = candidate.eigenvalue;
+        let (re, im) = (lambda.re, lambda.im);
+        let (whirl, whirl_ratio, node_whirl_ratios) = self.plane_mass.whirl(&shape, speed);
+        Mode {
+            eigenvalue: lambda,
+            damped_frequency: im,
+            natural_frequency: lambda.norm(),
+            damping_ratio: candidate.damping_ratio(),
+            log_dec: -2.0 * std::f64::consts::PI * re / im,
+            whirl,
+            whirl_ratio,
+            node_whirl_ratios,
+            support_frequency,
+            residual: candidate.residual,
+            shape,
+        }
     }
 }
 

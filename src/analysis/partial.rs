@@ -48,6 +48,17 @@ use faer::sparse::Triplet;
 use num_complex::Complex64;
 use std::cell::RefCell;
 
+/// Eigenpairs of the damped system with the backward error of each
+/// ([`FreeMatrices::residual`]).
+pub(crate) struct Eigensystem {
+    /// The eigenvalues λ.
+    pub values: Vec<Complex64>,
+    /// The displacement part of each eigenvector (free DOFs × pairs).
+    pub shapes: Mat<Complex64>,
+    /// The backward error of each pair.
+    pub residuals: Vec<f64>,
+}
+
 /// A real linear operator on vectors of length [`Operator::dim`].
 trait Operator {
     fn dim(&self) -> usize;
@@ -85,11 +96,7 @@ impl FreeMatrices {
     ///
     /// # Errors
     /// A singular shifted matrix at both shifts, an eigensolver failure.
-    pub fn all_eigenpairs(
-        &self,
-        speed: f64,
-        terms: &SupportTerms,
-    ) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
+    pub fn all_eigenpairs(&self, speed: f64, terms: &SupportTerms) -> Result<Eigensystem> {
         let n = self.n();
         let (k, d) = self.pencil_matrices(speed, terms)?;
         let omega = typical_frequency(&k, &self.m);
@@ -121,10 +128,9 @@ impl FreeMatrices {
                     (values, vectors)
                 }
             };
-        let mut lambda: Vec<Complex64> = mu.iter().map(|m| op.sigma + 1.0 / m).collect();
-        let mut shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)] / omega);
-        self.refine_poor_pairs(speed, terms, (&k, &d), &mut lambda, &mut shapes);
-        Ok((lambda, shapes))
+        let values: Vec<Complex64> = mu.iter().map(|m| op.sigma + 1.0 / m).collect();
+        let shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)] / omega);
+        Ok(self.refine_poor_pairs(speed, terms, (&k, &d), values, shapes))
     }
 
     /// The `count` eigenvalues nearest zero of the damped system at spin `speed` (supports as
@@ -140,7 +146,7 @@ impl FreeMatrices {
         terms: &SupportTerms,
         count: usize,
         memory_limit: f64,
-    ) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
+    ) -> Result<Eigensystem> {
         let n = self.n();
         let (k, d) = self.pencil_matrices(speed, terms)?;
         // The scale ω_s of the displacements is best near the wanted |λ|: the model's typical
@@ -151,7 +157,7 @@ impl FreeMatrices {
         let op = shifted(|shift| PencilOperator::new(self, terms, &k, &d, &states, omega, shift))?;
         omega = op.lowest_magnitude_estimate().unwrap_or(omega) * LOW_BAND;
         let mut passes = 0;
-        let (mut lambda, vectors) = loop {
+        let (lambda, vectors) = loop {
             let op = op.rescaled(omega);
             let (mu, vectors) = arnoldi(&op, count, n, memory_limit)?;
             let lambda: Vec<Complex64> = mu.iter().map(|m| op.sigma + 1.0 / m).collect();
@@ -164,30 +170,29 @@ impl FreeMatrices {
             }
             break (lambda, vectors);
         };
-        let mut shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)] / omega);
-        self.refine_poor_pairs(speed, terms, (&k, &d), &mut lambda, &mut shapes);
-        Ok((lambda, shapes))
+        let shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)] / omega);
+        Ok(self.refine_poor_pairs(speed, terms, (&k, &d), lambda, shapes))
     }
 
     /// Pairs the solver resolved poorly (backward error above [`REFINE_ABOVE`]: far from the
     /// shift, or in a cluster of nearly equal eigenvalues such as the x/y pairs of a nearly
     /// isotropic rotor) are refined together with the pairs within 1e-6 of them, by
     /// [`FreeMatrices::refine_cluster`]; the refined cluster is kept if its worst backward error
-    /// is smaller.
+    /// is smaller. Returns the pairs with their backward errors.
     fn refine_poor_pairs(
         &self,
         speed: f64,
         terms: &SupportTerms,
         (k, d): (&GlobalMatrix, &GlobalMatrix),
-        lambda: &mut [Complex64],
-        shapes: &mut Mat<Complex64>,
-    ) {
+        mut lambda: Vec<Complex64>,
+        mut shapes: Mat<Complex64>,
+    ) -> Eigensystem {
         let n = self.n();
         let column = |shapes: &Mat<Complex64>, j: usize| -> Vec<Complex64> {
             (0..n).map(|i| shapes[(i, j)]).collect()
         };
-        let residuals: Vec<f64> = (0..lambda.len())
-            .map(|j| self.residual(speed, terms, lambda[j], &column(shapes, j)))
+        let mut residuals: Vec<f64> = (0..lambda.len())
+            .map(|j| self.residual(speed, terms, lambda[j], &column(&shapes, j)))
             .collect();
         let mut done = vec![false; lambda.len()];
         for j in 0..lambda.len() {
@@ -203,23 +208,29 @@ impl FreeMatrices {
             let before = cluster.iter().map(|&i| residuals[i]).fold(0.0, f64::max);
             let start: Vec<(Complex64, Vec<Complex64>)> = cluster
                 .iter()
-                .map(|&i| (lambda[i], column(shapes, i)))
+                .map(|&i| (lambda[i], column(&shapes, i)))
                 .collect();
             let Some(refined) = self.refine_cluster(terms, k, d, &start) else {
                 continue;
             };
-            let after = refined
+            let after: Vec<f64> = refined
                 .iter()
                 .map(|(l, q)| self.residual(speed, terms, *l, q))
-                .fold(0.0, f64::max);
-            if after < before {
-                for (&i, (l, q)) in cluster.iter().zip(refined) {
+                .collect();
+            if after.iter().copied().fold(0.0, f64::max) < before {
+                for ((&i, (l, q)), r) in cluster.iter().zip(refined).zip(after) {
                     lambda[i] = l;
-                    for (r, v) in q.into_iter().enumerate() {
-                        shapes[(r, i)] = v;
+                    residuals[i] = r;
+                    for (row, v) in q.into_iter().enumerate() {
+                        shapes[(row, i)] = v;
                     }
                 }
             }
+        }
+        Eigensystem {
+            values: lambda,
+            shapes,
+            residuals,
         }
     }
 
