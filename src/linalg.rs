@@ -360,6 +360,37 @@ pub(crate) fn scale_rows(a: &mut GlobalMatrix, r: &[f64]) {
     }
 }
 
+/// All eigenvalues and right eigenvectors of a dense square matrix, real or complex, balanced
+/// first ([`balance`]); the eigenvectors are returned for the matrix as given. `what` names the
+/// problem in the error.
+///
+/// # Errors
+/// [`Error::Numerical`] if the QR iteration fails.
+pub(crate) fn balanced_eigen<T>(
+    mut a: faer::Mat<T>,
+    what: &'static str,
+) -> Result<(
+    Vec<num_complex::Complex64>,
+    faer::Mat<num_complex::Complex64>,
+)>
+where
+    T: faer::traits::Conjugate<Canonical: faer::traits::ComplexField<Real = f64>>
+        + Copy
+        + std::ops::MulAssign<f64>
+        + std::ops::DivAssign<f64>
+        + Abs,
+{
+    let scale = balance(&mut a);
+    let eig = a.eigen().map_err(|e| Error::Numerical {
+        what,
+        reason: format!("{e:?}"),
+    })?;
+    let values = eig.S().column_vector().iter().copied().collect();
+    let u = eig.U();
+    let vectors = faer::Mat::from_fn(u.nrows(), u.ncols(), |i, j| u[(i, j)] * scale[i]);
+    Ok((values, vectors))
+}
+
 /// Diagonal similarity balancing of a dense square matrix, real or complex (Parlett & Reinsch
 /// 1969, the scaling step of LAPACK's `gebal`): finds `D = diag(2^k)` so that `D⁻¹ A D` has
 /// rows and columns of comparable norm, and applies it in place. Powers of two keep the

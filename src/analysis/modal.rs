@@ -32,6 +32,12 @@
 //! [`DEFAULT_MAX_DAMPING_RATIO`]) are listed apart ([`ModalSolution::heavily_damped`]): they are
 //! no resonances and do not take the slots of the lowest modes.
 //!
+//! **Which modes.** [`Modal::modes`]`(n)` reports the `n` oscillatory modes of lowest
+//! natural frequency |λ| (with ζ within the limit), listed by damped frequency: the
+//! eigenvalues nearest zero, which the shift-invert solver computes first, so that both solvers
+//! report the same modes. For lightly damped modes |λ| ≈ ω_d; a well-damped pair with a low
+//! ω_d but a high |λ| (ζ = 0.96 at ω_d = 4770 rad/s, |λ| = 16 600 rad/s) ranks by its |λ|.
+//!
 //! **Whirl.** At node i, the orbit of a mode is `x = Re(X_i e^{λt})`, `y = Re(Y_i e^{λt})`, an
 //! ellipse of forward (counter-clockwise) and backward circles of radii `R_f,b = |X_i ± jY_i|/2`;
 //! its signed sense is `h_i = Im(X_i conj(Y_i)) = R_f² − R_b²` and its whirl ratio
@@ -245,11 +251,12 @@ pub struct Stability {
 pub struct ModalSolution {
     /// Spin speed Ω \[rad/s\].
     pub speed: f64,
-    /// The requested number of lowest oscillatory modes with ζ ≤ [`Modal::max_damping_ratio`],
-    /// sorted by damped frequency.
+    /// The requested number of oscillatory modes of lowest natural frequency |λ| with
+    /// ζ ≤ [`Modal::max_damping_ratio`], sorted by damped frequency.
     pub modes: Vec<Mode>,
     /// Oscillatory pairs with ζ above [`Modal::max_damping_ratio`] found among the computed
-    /// eigenvalues, sorted by damped frequency.
+    /// eigenvalues, up to the natural frequency of the last reported mode, sorted by damped
+    /// frequency.
     pub heavily_damped: Vec<Mode>,
     /// Real eigenvalues \[1/s\], sorted from the least to the most negative.
     pub overdamped: Vec<f64>,
@@ -315,7 +322,8 @@ impl<'a> Modal<'a> {
         self
     }
 
-    /// Number of lowest oscillatory modes to report (default 12).
+    /// Number of oscillatory modes of lowest natural frequency |λ| to report (default 12;
+    /// module docs, *Which modes*).
     pub fn modes(mut self, n: usize) -> Self {
         self.modes = n;
         self
@@ -676,10 +684,15 @@ impl PreparedModal<'_> {
             let enough = kept.len() >= wanted || pairs.complete || pairs.values.len() < count;
             if enough {
                 if kept.len() > wanted {
-                    // Heavily damped pairs above the last reported mode are of no interest.
-                    let last = kept[wanted - 1].eigenvalue.im;
+                    // The lowest by natural frequency |λ|: the eigenvalues nearest zero, which
+                    // is what the shift-invert solver computes first, so that both solvers
+                    // report the same modes. Heavily damped pairs above the last reported mode
+                    // are of no interest.
+                    kept.sort_by(|a, b| a.eigenvalue.norm().total_cmp(&b.eigenvalue.norm()));
+                    let last = kept[wanted - 1].eigenvalue.norm();
                     kept.truncate(wanted);
-                    damped.retain(|c| c.eigenvalue.im <= last);
+                    kept.sort_by(|a, b| a.eigenvalue.im.total_cmp(&b.eigenvalue.im));
+                    damped.retain(|c| c.eigenvalue.norm() <= last);
                 }
                 // Shapes and whirl only for the modes reported.
                 let modes_of = |list: Vec<Candidate>| -> Vec<Mode> {

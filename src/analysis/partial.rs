@@ -39,7 +39,7 @@
 use super::axisymmetric::Pairing;
 use super::system::{FreeMatrices, SupportTerms, add_product};
 use crate::error::{Error, Result};
-use crate::linalg::{SparseLu, ruiz_equilibrate};
+use crate::linalg::{SparseLu, balanced_eigen, ruiz_equilibrate};
 use crate::model::GlobalMatrix;
 use crate::model::dof::sparse_from_triplets;
 use faer::Mat;
@@ -102,31 +102,14 @@ impl FreeMatrices {
         let omega = typical_frequency(&k, &self.m);
         let states = StateScaling::new(terms, omega);
         let op = shifted(|shift| PencilOperator::new(self, terms, &k, &d, &states, omega, shift))?;
-        let mut t = dense_operator(&op);
+        let t = dense_operator(&op);
         let (mu, vectors) =
             match Pairing::new(&self.free, terms).and_then(|p| p.reduce(&t).map(|h| (p, h))) {
-                Some((pairing, mut h)) => {
-                    let scale = crate::linalg::balance(&mut h);
-                    let eig = h.eigen().map_err(|e| Error::Numerical {
-                        what: "complex state-space eigenproblem",
-                        reason: format!("{e:?}"),
-                    })?;
-                    let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-                    let u = eig.U();
-                    let u = Mat::from_fn(u.nrows(), u.ncols(), |i, j| u[(i, j)] * scale[i]);
+                Some((pairing, h)) => {
+                    let (values, u) = balanced_eigen(h, "complex state-space eigenproblem")?;
                     pairing.expand(&values, &u, n)
                 }
-                None => {
-                    let scale = crate::linalg::balance(&mut t);
-                    let eig = t.eigen().map_err(|e| Error::Numerical {
-                        what: "state-space eigenproblem",
-                        reason: format!("{e:?}"),
-                    })?;
-                    let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-                    let u = eig.U();
-                    let vectors = Mat::from_fn(n, values.len(), |i, j| u[(i, j)] * scale[i]);
-                    (values, vectors)
-                }
+                None => balanced_eigen(t, "state-space eigenproblem")?,
             };
         let values: Vec<Complex64> = mu.iter().map(|m| op.sigma + 1.0 / m).collect();
         let shapes = Mat::from_fn(n, vectors.ncols(), |i, j| vectors[(i, j)] / omega);
@@ -382,17 +365,7 @@ impl FreeMatrices {
         let op = shifted(|shift| SymmetricOperator::new(k_sym, &self.m, shift * omega * omega))?;
         let (mu, vectors) = match count {
             Some(count) => arnoldi(&op, count, n, memory_limit)?,
-            None => {
-                let mut t = dense_operator(&op);
-                let scale = crate::linalg::balance(&mut t);
-                let eig = t.eigen().map_err(|e| Error::Numerical {
-                    what: "undamped eigenproblem",
-                    reason: format!("{e:?}"),
-                })?;
-                let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-                let u = eig.U();
-                (values, Mat::from_fn(n, n, |i, j| u[(i, j)] * scale[i]))
-            }
+            None => balanced_eigen(dense_operator(&op), "undamped eigenproblem")?,
         };
         let values = mu.iter().map(|m| op.sigma + 1.0 / m.re).collect();
         // Eigenvectors of a real eigenvalue are real up to a phase: rotate it out.
