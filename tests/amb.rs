@@ -397,14 +397,16 @@ proptest! {
         log_w in -1.0f64..6.0,
         kp in 0.0f64..5.0, kic in 0.0f64..200.0, kd in 0.0f64..1e-2,
         t0 in 1e-5f64..1e-3, b in 1e-5f64..1e-3, a in 0.05f64..1.0, ts in 1e-5f64..1e-3,
+        (p1, p2, p3) in gains(),
     ) {
         let omega = 10f64.powf(log_w);
         let c = Controller::paper_table1().to_builder()
             .kp(kp).kic(kic).kd(kd).derivative_filter_time_constant(t0)
             .amplifier_time_constant(b).delay_coefficient(a).delay_time(ts)
+            .sensor_gain(p1).amplifier_gain(p2).controller_gain(p3)
             .build().unwrap();
         let h = c.transfer(jw(omega));
-        let reference = h_polar(P, (kp, kic, kd, t0), b, a * ts, omega);
+        let reference = h_polar(p1 * p2 * p3, (kp, kic, kd, t0), b, a * ts, omega);
         prop_assume!(reference.norm() > 0.0);
         prop_assert!(rel_err(h, reference) < 1e-12, "{h} vs {reference}");
     }
@@ -458,19 +460,30 @@ fn nodal_blocks_and_support_coefficients_are_diagonal_per_axis() {
 // ---------------------------------------------------------------------------------------------
 // Exact state space (errata E14)
 
+/// Sensor, amplifier and controller gains P1, P2, P3, none of them 1.
+fn gains() -> impl Strategy<Value = (f64, f64, f64)> {
+    (1e3f64..1e5, 0.2f64..0.9, 1.5f64..10.0)
+}
+
 fn random_controller() -> impl Strategy<Value = Controller> {
     (
-        0.1f64..3.0,
-        0.0f64..200.0,
-        1e-4f64..1e-2,
-        1e-5f64..1e-3,
-        1e-5f64..1e-3,
-        0.05f64..1.0,
-        1e-5f64..1e-3,
+        (
+            0.1f64..3.0,
+            0.0f64..200.0,
+            1e-4f64..1e-2,
+            1e-5f64..1e-3,
+            1e-5f64..1e-3,
+            0.05f64..1.0,
+            1e-5f64..1e-3,
+        ),
+        gains(),
     )
-        .prop_map(|(kp, kic, kd, t0, b, a, ts)| {
+        .prop_map(|((kp, kic, kd, t0, b, a, ts), (p1, p2, p3))| {
             Controller::paper_table1()
                 .to_builder()
+                .sensor_gain(p1)
+                .amplifier_gain(p2)
+                .controller_gain(p3)
                 .kp(kp)
                 .kic(kic)
                 .kd(kd)

@@ -18,6 +18,7 @@ mod modal_trust;
 mod model_file;
 mod newmark;
 mod paper_study;
+mod pinned_outputs;
 #[cfg(feature = "plot")]
 mod plot;
 mod post;
