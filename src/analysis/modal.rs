@@ -967,3 +967,29 @@ pub fn mac(a: &[Complex64], b: &[Complex64]) -> f64 {
         dot.norm_sqr() / (na * nb)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_shape_without_lateral_translation_stays_finite() {
+        // A mode of the support states only (φ = 0 on the rotor), or one of pure rotations:
+        // no pivot, so the shape is returned unscaled instead of divided by zero.
+        let mut shape = vec![Complex64::new(0.0, 0.0); 2 * DOF_PER_NODE];
+        assert_eq!(normalized_shape(&shape), shape);
+        shape[Dof::ThetaX as usize] = Complex64::new(0.5, -0.25);
+        assert_eq!(normalized_shape(&shape), shape);
+        // with a translation, the largest becomes exactly 1
+        shape[DOF_PER_NODE + Dof::Y as usize] = Complex64::new(0.0, 2.0);
+        let normalized = normalized_shape(&shape);
+        assert_eq!(
+            normalized[DOF_PER_NODE + Dof::Y as usize],
+            Complex64::new(1.0, 0.0)
+        );
+        assert_eq!(
+            normalized[Dof::ThetaX as usize],
+            Complex64::new(-0.125, -0.25)
+        );
+    }
+}
