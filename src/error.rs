@@ -11,7 +11,7 @@ use thiserror::Error as ThisError;
 #[non_exhaustive]
 pub enum Error {
     /// A scalar input is non-finite or outside its admissible range.
-    #[error("invalid {field} = {value}: {reason}")]
+    #[error("invalid {field} = {}: {reason}", Compact(*.value))]
     InvalidParameter {
         /// Which input, e.g. `"shaft section 2: outer_diameter"`.
         field: String,
@@ -21,7 +21,11 @@ pub enum Error {
         reason: &'static str,
     },
     /// A hollow section whose bore is not smaller than its outer diameter.
-    #[error("{field}: inner diameter {inner} m must be smaller than outer diameter {outer} m")]
+    #[error(
+        "{field}: inner diameter {} m must be smaller than outer diameter {} m",
+        Compact(*.inner),
+        Compact(*.outer)
+    )]
     InnerDiameterTooLarge {
         /// Which section.
         field: String,
@@ -50,7 +54,9 @@ pub enum Error {
     },
     /// An axial position that does not coincide with a node.
     #[error(
-        "{what}: z = {position} m is not a node (nearest node {nearest} at z = {nearest_position} m)"
+        "{what}: z = {} m is not a node (nearest node {nearest} at z = {} m)",
+        Compact(*.position),
+        Compact(*.nearest_position)
     )]
     NotANode {
         /// What was placed there.
@@ -134,7 +140,10 @@ pub enum Error {
         message: String,
     },
     /// A time integration that diverged: a non-finite value or growth past the bound.
-    #[error("time integration diverged at t = {time} s (step {step}): DOF {dof} reached {value:e}")]
+    #[error(
+        "time integration diverged at t = {} s (step {step}): DOF {dof} reached {value:e}",
+        Compact(*.time)
+    )]
     Diverged {
         /// Time reached \[s\].
         time: f64,
@@ -171,6 +180,23 @@ fn io_display(path: &str, message: &str) -> String {
     match message.strip_prefix("write: ") {
         Some(reason) => format!("cannot write {path}: {reason}"),
         None => format!("cannot read {path}: {message}"),
+    }
+}
+
+/// A number as error messages show it: as Rust writes it (`0.3`, `-5`, `200.0000001`) when
+/// that is short, 1e-4 ≤ |v| < 1e6 (and 0, NaN, ±inf), else in exponent form (`2e11`,
+/// `1e300`, `-1.7e308`, `1e-300`): never hundreds of digits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Compact(pub(crate) f64);
+
+impl std::fmt::Display for Compact {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs()) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
     }
 }
 

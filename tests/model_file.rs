@@ -517,11 +517,31 @@ fn unknown_keys_are_errors_at_the_key() {
 #[test]
 fn wrong_types_are_errors_at_the_value() {
     let cases = [
-        ("length = 0.2", "length = \"0.2\"", "expected f64"),
-        ("elements = 2", "elements = 2.5", "usize"),
-        ("node = 2", "node = -2", "usize"),
-        ("name = \"steel\"", "name = 7", "string"),
-        ("turns = 160", "turns = [160]", "f64"),
+        (
+            "length = 0.2",
+            "length = \"0.2\"",
+            "shaft[1].length: invalid type: string \"0.2\", expected a number",
+        ),
+        (
+            "elements = 2",
+            "elements = 2.5",
+            "shaft[1].elements: invalid type: floating point `2.5`, expected an integer >= 0",
+        ),
+        (
+            "node = 2",
+            "node = -2",
+            "disk[0].node: invalid value: integer `-2`, expected an integer >= 0",
+        ),
+        (
+            "name = \"steel\"",
+            "name = 7",
+            "material[0].name: invalid type: integer `7`, expected a string",
+        ),
+        (
+            "turns = 160",
+            "turns = [160]",
+            "magnetic_bearing[0].actuator.turns: invalid type: array, expected a number",
+        ),
     ];
     for (old, new, what) in cases {
         let text = replace_nth(VALID, old, new, 0);
@@ -615,7 +635,7 @@ fn negative_length_of_the_third_segment_is_at_its_line() {
     assert_eq!(column, 10);
     assert_eq!(
         message,
-        "shaft[2]: invalid shaft segment 2: length = -0.1: must be finite and > 0"
+        "shaft[2].length: invalid shaft segment 2: length = -0.1: must be finite and > 0"
     );
 }
 
@@ -628,28 +648,28 @@ fn invalid_values_are_at_their_key_or_entry() {
             "elements = 0",
             0,
             "elements = 0",
-            "shaft[1]: invalid shaft segment 1: elements",
+            "shaft[1].elements: invalid shaft segment 1: elements",
         ),
         (
             "outer_diameter = 0.04",
             "outer_diameter = 0.04\ninner_diameter = 0.04",
             0,
             "inner_diameter",
-            "shaft[1]: shaft segment 1: inner diameter",
+            "shaft[1].inner_diameter: shaft segment 1: inner diameter",
         ),
         (
             "outer_diameter = 0.03",
             "outer_diameter = nan",
             1,
             "nan",
-            "shaft[2]: invalid shaft segment 2: outer_diameter",
+            "shaft[2].outer_diameter: invalid shaft segment 2: outer_diameter",
         ),
         (
             "density = 7850.0",
             "density = -7850.0",
             0,
             "density",
-            "material[0]: invalid material \"steel\": density",
+            "material[0].density: invalid material \"steel\": density",
         ),
         (
             "poisson_ratio = 0.3",
@@ -663,28 +683,28 @@ fn invalid_values_are_at_their_key_or_entry() {
             "mass = 0.0",
             0,
             "mass = 0.0",
-            "disk[0]: invalid disk 0: mass",
+            "disk[0].mass: invalid disk 0: mass",
         ),
         (
             "node = 2",
             "node = 99",
             0,
             "node = 99",
-            "disk[0]: disk 0: node 99 is out of range",
+            "disk[0].node: disk 0: node 99 is out of range",
         ),
         (
             "node = 2",
             "position = 0.15",
             0,
             "position = 0.15",
-            "disk[0]: disk 0: z = 0.15 m is not a node",
+            "disk[0].position: disk 0: z = 0.15 m is not a node",
         ),
         (
             "node = 3",
             "node = 3\nsensor_node = 5",
             0,
             "sensor_node",
-            "magnetic_bearing[1]: support 1 sensor: node 5 is out of range",
+            "magnetic_bearing[1].sensor_node: support 1 sensor: node 5 is out of range",
         ),
     ];
     for &(old, new, n, needle, what) in cases {
@@ -692,7 +712,7 @@ fn invalid_values_are_at_their_key_or_entry() {
         assert_error_at(&text, needle, 0, what);
     }
     let text = format!("gravity = [0.0, nan, 0.0]\n{VALID}");
-    assert_error_at(&text, "gravity", 0, "gravity: invalid gravity[1] = NaN");
+    assert_error_at(&text, "gravity", 0, "gravity[1]: invalid gravity[1] = NaN");
 }
 
 #[test]
@@ -744,7 +764,8 @@ fn ideal_magnetic_bearing_elements_are_accepted_and_bad_times_are_at_their_key()
         for bad in ["-1e-4", "nan", "inf", "-inf"] {
             let line = format!("{key} = {bad}");
             let text = replace_nth(VALID, "kd = 2e-3", &format!("kd = 2e-3\n{line}"), 1);
-            let what = format!("magnetic_bearing[1].controller: invalid magnetic bearing: {key}");
+            let what =
+                format!("magnetic_bearing[1].controller.{key}: invalid magnetic bearing: {key}");
             assert_error_at(&text, &line, 0, &what);
         }
     }
@@ -758,28 +779,28 @@ fn bad_magnetic_bearing_parameters_are_at_their_key() {
             "kp = -0.6",
             1,
             "kp = -0.6",
-            "magnetic_bearing[1].controller: invalid magnetic bearing: kp = -0.6",
+            "magnetic_bearing[1].controller.kp: invalid magnetic bearing: kp = -0.6",
         ),
         (
             "air_gap = 3e-4",
             "air_gap = 0.0",
             0,
             "air_gap = 0.0",
-            "magnetic_bearing[0].actuator: invalid magnetic bearing: air_gap",
+            "magnetic_bearing[0].actuator.air_gap: invalid magnetic bearing: air_gap",
         ),
         (
             "bias_current = 3.0",
             "bias_current = -3.0",
             1,
             "bias_current = -3.0",
-            "magnetic_bearing[1]: invalid magnetic bearing: bias_current",
+            "magnetic_bearing[1].bias_current: invalid magnetic bearing: bias_current",
         ),
         (
             "turns = 160",
             "turns = 160\npermeability = 0",
             0,
             "permeability",
-            "magnetic_bearing[0].actuator: invalid magnetic bearing: permeability",
+            "magnetic_bearing[0].actuator.permeability: invalid magnetic bearing: permeability",
         ),
         (
             "turns = 160",
@@ -807,7 +828,7 @@ fn bad_magnetic_bearing_parameters_are_at_their_key() {
             "kd = 2e-3\ndelay_time = -1e-4",
             0,
             "delay_time",
-            "magnetic_bearing[0].controller: invalid magnetic bearing: delay_time",
+            "magnetic_bearing[0].controller.delay_time: invalid magnetic bearing: delay_time",
         ),
     ];
     for &(old, new, n, needle, what) in cases {
@@ -875,7 +896,11 @@ fn linear_bearing_tables_are_checked() {
     let text = format!("{base}kxy = \"stiff\"\n");
     assert_error_at(&text, "\"stiff\"", 0, "a number or an array of numbers");
     let text = format!("{base}kxy = inf\n");
-    assert_error_at(&text, "[[linear_bearing]]", 0, "not finite");
+    assert_error_at(&text, "kxy = inf", 0, "linear_bearing[0].kxy: ");
+    assert_error_at(&text, "kxy = inf", 0, "not finite");
+    // A coefficient of a table, not its frequencies.
+    let text = format!("{base}frequencies = [0.0, 100.0]\nkxx = [1e6, nan]\n");
+    assert_error_at(&text, "kxx = [1e6, nan]", 0, "linear_bearing[0].kxx: ");
 }
 
 #[test]
@@ -899,9 +924,9 @@ fn constraints_are_checked() {
     let text = format!("{VALID}\n{first}\n{second}");
     assert_error_at(
         &text,
-        "[[constraint]]",
-        1,
-        "constraint[1]: degree of freedom z of node 0 is constrained twice",
+        "position = 0.0",
+        0,
+        "constraint[1].position: degree of freedom z of node 0 is constrained twice",
     );
 }
 
@@ -922,9 +947,13 @@ fn the_first_invalid_entry_in_file_order_is_blamed() {
         ));
     }
     let (line, _, message) = error_of(&text);
-    assert_eq!(line, line_of(&text, "[[constraint]] # 25", 0), "{message}");
+    assert_eq!(
+        line,
+        line_of(&text, "[[constraint]] # 25", 0) + 1,
+        "{message}"
+    );
     assert!(
-        message.starts_with("constraint[25]: degree of freedom x of node 3"),
+        message.starts_with("constraint[25].node: degree of freedom x of node 3"),
         "{message}"
     );
 }
@@ -968,7 +997,7 @@ fn columns_count_characters() {
         &text,
         "length = -0.2",
         0,
-        "shaft[1]: invalid shaft segment 1: length",
+        "shaft[1].length: invalid shaft segment 1: length",
     );
 }
 
@@ -993,7 +1022,7 @@ fn errors_of_a_changed_model_refer_to_its_written_text() {
         match result {
             Err(Error::ModelFile { line, message, .. }) => {
                 assert_eq!(line, line_of(&text, "length = -1.0", 0), "{text}");
-                assert!(message.starts_with("shaft[2]: invalid shaft segment 2: length"));
+                assert!(message.starts_with("shaft[2].length: invalid shaft segment 2: length"));
             }
             other => panic!("{other:?}"),
         }
@@ -1281,12 +1310,12 @@ fn load_section_errors_are_at_their_key_or_entry() {
         (
             "[[unbalance]]\nnode = 9\nmagnitude = 1e-4\n",
             "9\n",
-            "unbalance[0]: unbalance 0: node 9 is out of range (the model has 5 nodes",
+            "unbalance[0].node: unbalance 0: node 9 is out of range (the model has 5 nodes",
         ),
         (
             "[[unbalance]]\nposition = 0.15\nmagnitude = 1e-4\n",
             "0.15",
-            "unbalance[0]: unbalance 0: z = 0.15 m is not a node",
+            "unbalance[0].position: unbalance 0: z = 0.15 m is not a node",
         ),
         (
             "[[unbalance]]\nposition = nan\nmagnitude = 1e-4\n",
@@ -1331,12 +1360,12 @@ fn load_section_errors_are_at_their_key_or_entry() {
         (
             "[[unbalance]]\nnode = 1\nmagnitude = inf\n",
             "inf",
-            "unbalance[0]: invalid unbalance 0: magnitude = inf: must be finite",
+            "unbalance[0].magnitude: invalid unbalance 0: magnitude = inf: must be finite",
         ),
         (
             "[[unbalance]]\nnode = 1\nmass = nan\neccentricity = 1e-4\n",
             "nan",
-            "unbalance[0]: invalid unbalance 0: magnitude",
+            "unbalance[0].mass: invalid unbalance 0: magnitude",
         ),
         (
             "[[unbalance]]\nnode = 1\nmass = 1e300\neccentricity = 1e301\n",
@@ -1346,12 +1375,12 @@ fn load_section_errors_are_at_their_key_or_entry() {
         (
             "[[unbalance]]\nnode = 1\nmagnitude = 1e-4\nphase = nan\n",
             "nan",
-            "unbalance[0]: invalid unbalance 0: phase",
+            "unbalance[0].phase: invalid unbalance 0: phase",
         ),
         (
             "[[unbalance]]\nnode = 1\nmagnitude = 1e-4\n\n[[unbalance]]\nnode = 2\nmagnitude = 1e-4\nphase = inf\n",
             "inf",
-            "unbalance[1]: invalid unbalance 1: phase",
+            "unbalance[1].phase: invalid unbalance 1: phase",
         ),
         (
             "[[unbalance]]\nnode = 1\nmagnitude = 1e-4\nangle = 1\n",
@@ -1361,18 +1390,18 @@ fn load_section_errors_are_at_their_key_or_entry() {
         (
             "[[unbalance]]\nnode = 1\nmagnitude = \"big\"\n",
             "\"big\"",
-            "expected f64",
+            "unbalance[0].magnitude: invalid type: string \"big\", expected a number",
         ),
         (
             "[[unbalance]]\nnode = -1\nmagnitude = 1e-4\n",
             "-1",
-            "usize",
+            "unbalance[0].node: invalid value: integer `-1`, expected an integer >= 0",
         ),
         // [[thermal_moment]]
         (
             "[[thermal_moment]]\nnode = 5\nm_x = 1\n",
             "5\n",
-            "thermal_moment[0]: thermal moment 0: node 5 is out of range",
+            "thermal_moment[0].node: thermal moment 0: node 5 is out of range",
         ),
         (
             "[[thermal_moment]]\nposition = 0.05\nm_x = 1\n",
@@ -1392,12 +1421,12 @@ fn load_section_errors_are_at_their_key_or_entry() {
         (
             "[[thermal_moment]]\nnode = 1\nm_x = 1\n\n[[thermal_moment]]\nnode = 3\nm_y = nan\n",
             "nan",
-            "thermal_moment[1]: invalid thermal moment at node 3: m_y = NaN: must be finite",
+            "thermal_moment[1].m_y: invalid thermal moment at node 3: m_y = NaN: must be finite",
         ),
         (
             "[[thermal_moment]]\nnode = 1\nm_x = -inf\n",
             "-inf",
-            "thermal_moment[0]: invalid thermal moment at node 1: m_x",
+            "thermal_moment[0].m_x: invalid thermal moment at node 1: m_x",
         ),
         (
             "[[thermal_moment]]\nnode = 1\nm_z = 1\n",
@@ -1470,7 +1499,7 @@ fn load_section_errors_are_at_their_key_or_entry() {
         (
             "[rayleigh_damping]\neta = nan\nbeta = 1e-5\n",
             "nan",
-            "rayleigh_damping: invalid rayleigh damping: eta = NaN: must be finite",
+            "rayleigh_damping.eta: invalid rayleigh damping: eta = NaN: must be finite",
         ),
         (
             "[rayleigh_damping]\neta = 1\nbeta = inf\n",
@@ -1534,7 +1563,11 @@ fn load_section_errors_are_at_their_key_or_entry() {
             "gamma",
             "unknown field `gamma`",
         ),
-        ("[rayleigh_damping]\neta = [1]\nbeta = 1e-5\n", "[1]", "f64"),
+        (
+            "[rayleigh_damping]\neta = [1]\nbeta = 1e-5\n",
+            "[1]",
+            "rayleigh_damping.eta: invalid type: array, expected a number",
+        ),
     ];
     for &(table, at, what) in cases {
         let text = with_table(table);
@@ -1569,7 +1602,7 @@ fn load_errors_of_a_changed_model_refer_to_its_written_text() {
     match file.unbalance_load(&rotor) {
         Err(Error::ModelFile { line, message, .. }) => {
             assert_eq!(line, line_of(&text, "magnitude = nan", 0), "{text}");
-            assert!(message.starts_with("unbalance[0]: invalid unbalance 0: magnitude"));
+            assert!(message.starts_with("unbalance[0].magnitude: invalid unbalance 0: magnitude"));
         }
         other => panic!("{other:?}"),
     }
@@ -1727,15 +1760,19 @@ fn bad_shaft_switches_and_shear_coefficients_are_errors_at_their_key() {
             "{message}"
         );
         assert!(
-            message.starts_with("shaft[1]: invalid shaft segment 1: shear_coefficient = ")
-                && message.ends_with("must be finite and > 0"),
+            message.starts_with(
+                "shaft[1].shear_coefficient: invalid shaft segment 1: shear_coefficient = "
+            ) && message.ends_with("must be finite and > 0"),
             "{message}"
         );
     }
     for (new, what) in [
         ("gyroscopic = 1", "bool"),
         ("rotary_inertia = \"no\"", "bool"),
-        ("shear_coefficient = true", "f64"),
+        (
+            "shear_coefficient = true",
+            "shaft[1].shear_coefficient: invalid type: boolean `true`, expected a number",
+        ),
         ("beam_theory = \"bernoulli\"", "unknown variant"),
     ] {
         let text = replace_nth(VALID, "elements = 2", &format!("elements = 2\n{new}"), 0);
@@ -1811,5 +1848,115 @@ proptest! {
         let header = ["[[unbalance]]", "[[thermal_moment]]", "[thermal]", "[rayleigh_damping]"];
         let text = format!("{VALID}\n{}\n{extra}{key} = {value}\n", header[section]);
         read_anything(&text);
+    }
+}
+
+/// Asserts that no run of digits in `text` is longer than 20: numbers are written compactly.
+#[track_caller]
+fn assert_compact_numbers(text: &str) {
+    let longest = text
+        .split(|c: char| !c.is_ascii_digit())
+        .map(str::len)
+        .max()
+        .unwrap_or(0);
+    assert!(longest <= 20, "a number of {longest} digits in {text:?}");
+}
+
+#[test]
+fn read_errors_name_their_entry_and_key() {
+    // The reported problems of issue 12, each at its key.
+    let bearing = "\n[[linear_bearing]]\nnode = 0\nkxx = 2e6\nkyy = 2e6\n";
+    let text = format!("{VALID}{bearing}").replace("kxx = 2e6", "kxx = nan");
+    assert_error_at(&text, "kxx = nan", 0, "linear_bearing[0].kxx: ");
+    let text = replace_nth(VALID, "elements = 2", "elements = nan", 0);
+    assert_error_at(
+        &text,
+        "elements = nan",
+        0,
+        "shaft[1].elements: invalid type: floating point `NaN`, expected an integer >= 0",
+    );
+    let text = format!("{VALID}\n[[constraint]]\nnode = 0\ndofs = {{ a = 1 }}\n");
+    assert_error_at(
+        &text,
+        "dofs",
+        0,
+        "constraint[0].dofs: invalid type: table, expected an array",
+    );
+    let text = replace_nth(VALID, "kp = 0.6", "kp = 0.6\nkp = 0.7", 1);
+    assert_error_at(
+        &text,
+        "kp = 0.7",
+        0,
+        "magnetic_bearing[1].controller.kp: duplicate key",
+    );
+    let text = format!("{VALID}{bearing}").replace("kyy = 2e6", "kyy = 2e6\nkyy = 3e6");
+    assert_error_at(
+        &text,
+        "kyy = 3e6",
+        0,
+        "linear_bearing[0].kyy: duplicate key",
+    );
+    // Syntax errors in an entry name it, and the key they are on.
+    let text = replace_nth(VALID, "length = 0.2", "length = 0.2.3", 0);
+    assert_error_at(&text, "length = 0.2.3", 0, "shaft[1].length: ");
+    let text = replace_nth(VALID, "turns = 160", "turns = 160\n@@@", 1);
+    assert_error_at(&text, "@@@", 0, "magnetic_bearing[1].actuator: ");
+    let text = replace_nth(VALID, "mass = 3.0\n", "", 0);
+    assert_error_at(&text, "[[disk]]", 0, "disk[0]: missing field `mass`");
+    // A header without a name: its (empty) key is quoted, never an empty path.
+    let (_, _, message) = error_of(&format!("{VALID}\n[]\nkp = 1\n"));
+    assert!(
+        !message.starts_with(':') && message.contains(": "),
+        "{message:?}"
+    );
+    // Huge numbers are written compactly, never with all their digits.
+    let digits = format!("1{}.0", "0".repeat(300));
+    let text = replace_nth(
+        VALID,
+        "poisson_ratio = 0.3",
+        &format!("poisson_ratio = {digits}"),
+        0,
+    );
+    let (_, _, message) = error_of(&text);
+    assert!(
+        message.starts_with(
+            "material[0].poisson_ratio: invalid material \"steel\": poisson_ratio = 1e300"
+        ),
+        "{message}"
+    );
+    assert_compact_numbers(&message);
+    let text = replace_nth(VALID, "elements = 2", &format!("elements = {digits}"), 0);
+    let (_, _, message) = error_of(&text);
+    assert!(message.contains("floating point `1e300`"), "{message}");
+    assert_compact_numbers(&message);
+    // ν = E/(2G) − 1 out of range: the shear modulus, naming both keys.
+    let text = replace_nth(VALID, "poisson_ratio = 0.3", "shear_modulus = 1e9", 0);
+    assert_error_at(&text, "shear_modulus", 0, "material[0].shear_modulus: ");
+    assert_error_at(&text, "shear_modulus", 0, "material[0].youngs_modulus and");
+    // A temperature table: the array at fault.
+    for (table, key) in [
+        (
+            "{ temperatures = [20.0, 10.0], values = [1e11, 2e11] }",
+            "temperatures",
+        ),
+        (
+            "{ temperatures = [10.0, 20.0], values = [1e11, nan] }",
+            "values",
+        ),
+        (
+            "{ temperatures = [10.0, 20.0], values = [1e11, -2e11] }",
+            "values",
+        ),
+        ("{ temperatures = [10.0, 20.0], values = [1e11] }", "values"),
+    ] {
+        let text = replace_nth(
+            VALID,
+            "poisson_ratio = 0.3",
+            &format!("poisson_ratio = 0.3\nyoungs_modulus_table = {table}"),
+            0,
+        );
+        let (_, _, message) = error_of(&text);
+        let want = format!("material[0].youngs_modulus_table.{key}: ");
+        assert!(message.starts_with(&want), "{message:?} is not at {want}");
     }
 }

@@ -121,12 +121,19 @@ impl LinearBearingEntry {
         ]
     }
 
-    /// The bearing, validated.
-    fn to_bearing(&self, path: &KeyPath) -> Result<LinearBearing, FileError> {
-        // One set of coefficients per frequency; one set for a constant bearing.
+    /// The coefficient sets, one per frequency (one for a constant bearing); with `only`, of
+    /// that key alone, the others 0.
+    fn table(
+        &self,
+        path: &KeyPath,
+        only: Option<&str>,
+    ) -> Result<Vec<SupportCoefficients>, FileError> {
         let n = self.frequencies.as_ref().map_or(1, Vec::len);
         let mut table = vec![SupportCoefficients::isotropic(0.0, 0.0); n];
         for (key, value, slot) in self.coefficients() {
+            if only.is_some_and(|only| only != key) {
+                continue;
+            }
             let values = match (value, &self.frequencies) {
                 (None, _) => continue,
                 (Some(Coefficient::Constant(v)), _) => vec![*v; n],
@@ -148,16 +155,46 @@ impl LinearBearingEntry {
                 *slot(coefficients) = v;
             }
         }
+        Ok(table)
+    }
+
+    /// The bearing of the coefficient sets `table`, by the model's checks.
+    fn make(&self, table: Vec<SupportCoefficients>) -> crate::Result<LinearBearing> {
         match (&self.frequencies, table.as_slice()) {
-            (None, [constant]) => {
-                LinearBearing::constant(*constant).map_err(|e| FileError::from_error(path, &e))
-            }
+            (None, [constant]) => LinearBearing::constant(*constant),
             (frequencies, _) => {
                 CoefficientTable::new(frequencies.clone().unwrap_or_default(), table)
                     .map(LinearBearing::tabulated)
-                    .map_err(|e| FileError::from_error(&path.key("frequencies"), &e))
             }
         }
+    }
+
+    /// The bearing, validated.
+    fn to_bearing(&self, path: &KeyPath) -> Result<LinearBearing, FileError> {
+        let table = self.table(path, None)?;
+        self.make(table).map_err(|e| self.blame(path, &e))
+    }
+
+    /// The key that makes the model reject the bearing with `error`, which names the
+    /// coefficients together: `frequencies` if the table fails without any coefficient, else
+    /// the first coefficient that fails alone.
+    fn blame(&self, path: &KeyPath, error: &crate::Error) -> FileError {
+        let n = self.frequencies.as_ref().map_or(1, Vec::len);
+        let zeros = vec![SupportCoefficients::isotropic(0.0, 0.0); n];
+        if self.frequencies.is_some() && self.make(zeros).is_err() {
+            return FileError::from_error_at(path, "frequencies", error);
+        }
+        let fails_alone = |key: &str| {
+            self.table(path, Some(key))
+                .is_ok_and(|table| self.make(table).is_err())
+        };
+        self.coefficients()
+            .into_iter()
+            .find(|(key, value, _)| value.is_some() && fails_alone(key))
+            .map_or_else(
+                || FileError::from_error(path, error),
+                |(key, ..)| FileError::from_error_at(path, key, error),
+            )
     }
 }
 

@@ -2,6 +2,7 @@
 
 use super::source::{FileError, KeyPath};
 use super::{both, neither};
+use crate::error::Error;
 use crate::material::{Material, ShearProperty, TemperatureTable};
 use serde::{Deserialize, Serialize};
 
@@ -45,9 +46,17 @@ pub struct TableEntry {
 }
 
 impl TableEntry {
+    /// The table, validated; `path` is its place. An error is reported at `temperatures` if
+    /// they fail with any values, else at `values`.
     fn to_table(&self, path: &KeyPath) -> Result<TemperatureTable, FileError> {
-        TemperatureTable::new(self.temperatures.clone(), self.values.clone())
-            .map_err(|e| FileError::from_error(path, &e))
+        TemperatureTable::new(self.temperatures.clone(), self.values.clone()).map_err(|e| {
+            let ones = vec![1.0; self.temperatures.len()];
+            let key = match TemperatureTable::new(self.temperatures.clone(), ones) {
+                Err(_) => "temperatures",
+                Ok(_) => "values",
+            };
+            FileError::from_error_at(path, key, &e)
+        })
     }
 }
 
@@ -74,7 +83,22 @@ impl MaterialEntry {
         }
         material
             .validate(&format!("material \"{}\"", self.name))
-            .map_err(|e| FileError::from_error(path, &e))?;
+            .map_err(|e| {
+                let mut error = FileError::from_error(path, &e);
+                // ν = E/(2G) − 1 of a material given by its shear modulus; the moduli of E(T).
+                let poisson = matches!(
+                    &e,
+                    Error::InvalidParameter { field, .. } if field.ends_with("poisson_ratio")
+                );
+                if poisson && self.shear_modulus.is_some() {
+                    error.retarget("poisson_ratio", "shear_modulus");
+                    error.note(format!(
+                        "ν = E/(2G) − 1 of {path}.youngs_modulus and {path}.shear_modulus"
+                    ));
+                }
+                error.refine("youngs_modulus_table", "values");
+                error
+            })?;
         Ok(material)
     }
 }

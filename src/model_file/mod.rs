@@ -29,10 +29,12 @@
 //! # Errors name the place in the file
 //!
 //! Every error of a file is an [`Error::ModelFile`] with the 1-based line and column of the
-//! offending text: syntax errors, unknown keys (every table denies them), values of the wrong
-//! type, and invalid values alike. An invalid value is reported at its key if the entry has it
-//! (`length = -0.1` of the third `[[shaft]]`), else at the entry's header; the message names the
-//! entry with 0-based indices, like the model's own messages:
+//! offending text: syntax errors, unknown keys (every table denies them), duplicate keys,
+//! values of the wrong type, and invalid values alike. Its message starts with the key path of
+//! what the error is about: the entry, with 0-based indices like the model's own messages
+//! (`shaft[2]`, `magnetic_bearing[0].controller`), and the key when the error has one
+//! (`shaft[2].length`, `constraint[0].dofs`); an invalid value is reported at its key if the
+//! entry has it, else at the entry's header:
 //!
 //! ```
 //! use rotordyn::{Error, ModelFile};
@@ -52,13 +54,29 @@
 //!     panic!("a negative length is an error");
 //! };
 //! assert_eq!((line, column), (9, 10));
-//! assert!(message.starts_with("shaft[0]: invalid shaft segment 0: length = -0.5"));
+//! assert!(message.starts_with("shaft[0].length: invalid shaft segment 0: length = -0.5"));
 //! ```
 //!
 //! A `ModelFile` changed or made in code has no text of its own: the positions of the errors
 //! of [`to_builder`](ModelFile::to_builder) and [`build`](ModelFile::build) then refer to the
 //! file [`to_toml_string`](ModelFile::to_toml_string) writes. A file that cannot be read is an
 //! [`Error::Io`].
+//!
+//! # Hostile input
+//!
+//! The reader's contract, whatever the text:
+//!
+//! - it returns a [`ModelFile`] or an error as above, and never panics;
+//! - every number of a file it accepts is finite: `nan` and `inf` are an error at their key
+//!   (by the model's check of that value, else by the reader's own);
+//! - numbers in messages are written compactly (`1e300`, never hundreds of digits);
+//! - an error of a model constructor or of [`RotorBuilder::build`] is reported at the entry
+//!   it came from, and at the key it names or, where the model checks several keys together
+//!   (a bearing's coefficients, a temperature table), at the key that fails on its own;
+//! - a file asks for at most [`MAX_ELEMENTS`] shaft elements, checked before any is built.
+//!
+//! Values in range but absurd (a 1e300 m shaft) are for the model's own checks to reject;
+//! what they let through is built as given.
 //!
 //! # The schema
 //!
@@ -223,6 +241,10 @@ impl ModelFile {
         file.assemble()
             .and_then(|(_, rotor)| file.check_loads(&rotor))
             .map_err(|e| e.locate(text))?;
+        // A number the model accepted without checking it: never NaN or infinite.
+        if let Some(error) = source::non_finite_number(text) {
+            return Err(error);
+        }
         Ok(file)
     }
 
