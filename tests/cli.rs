@@ -466,23 +466,23 @@ fn bad_input_is_reported_on_stderr_with_a_non_zero_exit_code() {
     let jeffcott = model_path("jeffcott_rotor.toml");
     let jeffcott = jeffcott.to_str().unwrap();
 
-    // Model file errors: exit code 1, the file named.
+    // Model file errors: input errors, exit code 2, the file named.
     let missing = model_path("no_such_model.toml");
     let missing = missing.to_str().unwrap();
-    assert_fails(&["static", missing], 1, "rotordyn: cannot read");
-    assert_fails(&["modal", missing, "--speed", "0"], 1, "no_such_model.toml");
+    assert_fails(&["static", missing], 2, "rotordyn: cannot read");
+    assert_fails(&["modal", missing, "--speed", "0"], 2, "no_such_model.toml");
     let bad = TempModel::new("bad-syntax", "name = \"unterminated\n");
-    assert_fails(&["static", bad.path()], 1, "model file line 1");
+    assert_fails(&["static", bad.path()], 2, "model file line 1");
     let invalid = TempModel::new(
         "invalid",
         "[[shaft]]\nlength = 1.0\nouter_diameter = 0.05\nmaterial = \"steel\"\n",
     );
     assert_fails(
         &["campbell", invalid.path(), "--speeds", "0:1:2"],
-        1,
-        "unknown material",
+        2,
+        "shaft[0].material: unknown material",
     );
-    // An analysis error: a magnetic bearing has no coefficients at ω = 0.
+    // An analysis error, exit code 1: a magnetic bearing has no coefficients at ω = 0.
     let paper = model_path("paper_rotor.toml");
     assert_fails(
         &[
@@ -530,6 +530,131 @@ fn bad_input_is_reported_on_stderr_with_a_non_zero_exit_code() {
     );
     assert_fails(&["dynamic", jeffcott], 2, "dynamic");
     assert_fails(&[], 2, "Usage");
+}
+
+/// Asserts that no run of digits in `text` is longer than 20: numbers are written compactly.
+#[track_caller]
+fn assert_compact_numbers(text: &str) {
+    let longest = text
+        .split(|c: char| !c.is_ascii_digit())
+        .map(str::len)
+        .max()
+        .unwrap_or(0);
+    assert!(longest <= 20, "a number of {longest} digits in {text:?}");
+}
+
+#[test]
+fn hostile_input_gets_the_documented_codes_and_messages() {
+    let jeffcott_text = std::fs::read_to_string(model_path("jeffcott_rotor.toml")).unwrap();
+    // Huge numbers are written compactly, by the reader and by the argument parser.
+    let huge = TempModel::new(
+        "huge-poisson",
+        &jeffcott_text.replace(
+            "poisson_ratio = 0.3",
+            &format!("poisson_ratio = 1{}.0", "0".repeat(300)),
+        ),
+    );
+    let out = run(&["static", huge.path()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains(
+            "material[0].poisson_ratio: invalid material \"steel\": poisson_ratio = 1e300"
+        ),
+        "{stderr}"
+    );
+    assert_compact_numbers(&stderr);
+    let jeffcott = model_path("jeffcott_rotor.toml");
+    let jeffcott = jeffcott.to_str().unwrap();
+    for (speeds, why) in [
+        (
+            "-1.7e308:1.7e308:3",
+            "the range -1.7e308 to 1.7e308 is too wide",
+        ),
+        (
+            "1.7e308:-1.7e308:3",
+            "START (1.7e308) must be less than STOP (-1.7e308)",
+        ),
+    ] {
+        let args = ["campbell", jeffcott, "--speeds", speeds];
+        assert_fails(&args, 2, why);
+        assert_compact_numbers(&String::from_utf8_lossy(&run(&args).stderr));
+    }
+    assert_fails(
+        &[
+            "campbell",
+            jeffcott,
+            "--speeds",
+            "0:1:2",
+            "--modes",
+            "18446744073709551615",
+        ],
+        2,
+        "is too many (at most 100000)",
+    );
+    // A result that is not finite is an analysis error naming its key, with nothing on
+    // stdout, never `null` (the spin speed is finite but absurd; should the library come to
+    // reject such speeds, its range error names the speed).
+    let out = run(&["modal", jeffcott, "--speed", "-1.7e308"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(out.stdout.is_empty());
+    assert!(
+        stderr.starts_with("rotordyn: modal analysis of"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("the result is not finite: modes[") || stderr.contains("speed"),
+        "{stderr}"
+    );
+    // Reported problems of issue 12: the key of a constant bearing's coefficient, the key of
+    // a type error.
+    let kxx = TempModel::new(
+        "kxx-nan",
+        &jeffcott_text.replacen("kxx = 2e6                 # N/m", "kxx = nan", 1),
+    );
+    assert_fails(&["static", kxx.path()], 2, "linear_bearing[0].kxx: ");
+    let elements = TempModel::new(
+        "elements-nan",
+        &jeffcott_text.replace("elements = 10", "elements = nan"),
+    );
+    assert_fails(
+        &["static", elements.path()],
+        2,
+        "shaft[0].elements: invalid type: floating point `NaN`, expected an integer >= 0",
+    );
+    // A rotor on linear bearings that diverges: a hint for such a rotor, not for magnetic
+    // bearings.
+    let unstable = TempModel::new(
+        "negative-damping",
+        &format!(
+            "{}\n[[unbalance]]\nnode = 5\nmagnitude = 1e-4\n",
+            jeffcott_text.replace("= 200.0", "= -2000.0")
+        ),
+    );
+    for dynamics in ["exact", "frozen"] {
+        let args = [
+            "transient",
+            unstable.path(),
+            "--speed",
+            "300",
+            "--revolutions",
+            "20",
+            "--dynamics",
+            dynamics,
+        ];
+        let out = run(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{stderr}");
+        assert!(out.stdout.is_empty());
+        assert!(stderr.contains("time integration diverged"), "{stderr}");
+        assert!(
+            stderr.contains("the rotor is unstable at this speed")
+                && stderr.contains("more --steps-per-rev"),
+            "{stderr}"
+        );
+        assert!(!stderr.contains("--dynamics frozen"), "{stderr}");
+    }
 }
 
 #[test]
@@ -747,10 +872,10 @@ fn unbalance_orbits_of_an_isotropic_rotor_are_forward_circles_at_either_spin() {
 fn unbalance_errors_have_their_exit_codes() {
     let jeffcott = model_path("jeffcott_rotor.toml");
     let jeffcott = jeffcott.to_str().unwrap();
-    // Model and analysis errors: exit code 1.
+    // Input errors (the model, options that do not fit it): exit code 2.
     assert_fails(
         &["unbalance", jeffcott, "--speeds", "0:100:2"],
-        1,
+        2,
         "has no [[unbalance]]",
     );
     let model = unbalanced_jeffcott();
@@ -763,14 +888,8 @@ fn unbalance_errors_have_their_exit_codes() {
             "--node",
             "11",
         ],
-        1,
+        2,
         "rotordyn: --node: node 11 is out of range (the model has 11 nodes, 0..11)",
-    );
-    let paper = model_path("paper_rotor.toml");
-    assert_fails(
-        &["unbalance", paper.to_str().unwrap(), "--speeds", "0:100:2"],
-        1,
-        "rotordyn: unbalance response of",
     );
     let bad = TempModel::new(
         "bad-unbalance",
@@ -781,8 +900,15 @@ fn unbalance_errors_have_their_exit_codes() {
     );
     assert_fails(
         &["unbalance", bad.path(), "--speeds", "0:100:2"],
-        1,
+        2,
         "unbalance[0]: `mass` needs `eccentricity`",
+    );
+    // An analysis error: exit code 1 (integral action has no coefficients at 0 rad/s).
+    let paper = model_path("paper_rotor.toml");
+    assert_fails(
+        &["unbalance", paper.to_str().unwrap(), "--speeds", "0:100:2"],
+        1,
+        "rotordyn: unbalance response of",
     );
     // Usage errors: exit code 2.
     assert_fails(&["unbalance", model.path()], 2, "--speeds");
@@ -1143,27 +1269,34 @@ fn transient_errors_have_their_exit_codes() {
     let base = ["transient", m, "--speed", "300", "--revolutions", "2"];
     let with =
         |extra: [&'static str; 2]| -> Vec<&str> { base.iter().copied().chain(extra).collect() };
-    // Analysis and model errors: exit code 1.
+    // Options that do not fit the model or the limits, and model errors: input errors, exit
+    // code 2, checked up front with the documented messages.
     assert_fails(
         &with(["--node", "11"]),
-        1,
+        2,
         "rotordyn: --node: node 11 is out of range (the model has 11 nodes, 0..11)",
     );
     assert_fails(
         &with(["--discard", "2"]),
-        1,
+        2,
         "discarded revolutions = 2: must be less than the revolutions run",
     );
     assert_fails(
         &["transient", m, "--speed", "0", "--revolutions", "2"],
-        1,
-        "rotordyn: transient response of",
+        2,
+        "rotordyn: --speed 0: a transient needs a spin speed other than 0",
     );
     assert_fails(
         &["transient", m, "--speed", "300", "--revolutions", "1e6"],
-        1,
-        "rotordyn: --revolutions 1000000: 1.024e9 time steps",
+        2,
+        "rotordyn: --revolutions 1e6: 1.024e9 time steps is too many",
     );
+    // Too few samples for the spectra: the documented error, not an internal one.
+    for (option, value) in [("--decimation", "1000000000"), ("--steps-per-rev", "1")] {
+        let mut all = strip_option(&base, option);
+        all.extend([option, value]);
+        assert_fails(&all, 2, "a transient needs at least 3 recorded samples");
+    }
     let missing = model_path("no_such_model.toml");
     assert_fails(
         &[
@@ -1174,7 +1307,7 @@ fn transient_errors_have_their_exit_codes() {
             "--revolutions",
             "1",
         ],
-        1,
+        2,
         "rotordyn: cannot read",
     );
     // Usage errors: exit code 2, the option named.

@@ -12,9 +12,12 @@
 //! ([`ModelFile`]), run the analysis, map the result to the output structs below and write them
 //! to stdout. The JSON schema, units and exit codes are documented in `docs/cli.md`.
 //!
-//! Exit codes: 0 on success, 1 for a model file or analysis error (`rotordyn: <message>` on
-//! stderr), 2 for a usage error (clap's message on stderr). Nothing is written to stdout unless
-//! the analysis succeeded.
+//! Exit codes (`Failure`): 0 on success; 2 when the input is rejected before any analysis
+//! runs (clap's usage errors, and `rotordyn: <message>` for a model file that cannot be read
+//! or is invalid and for options that do not fit the model); 1 when the analysis of a valid
+//! input fails or its result is not finite (`rotordyn: <message>`). Nothing is written to
+//! stdout unless the whole result is there and finite: the JSON is built, checked and
+//! serialized before the first byte is written.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use num_complex::Complex64;
@@ -25,12 +28,19 @@ use rotordyn::{
     SupportDynamics, SupportPolicy, TimeHistory, TimeResponse, TransientStart, UnbalanceLoad,
 };
 use serde::Serialize;
+use std::fmt;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 /// The most speeds a `--speeds` range may ask for: a guard against a typo.
 const MAX_SPEEDS: usize = 100_000;
+
+/// The most modes (`modal`) or branches (`campbell`) `--modes` may ask for.
+const MAX_MODES: usize = 100_000;
+
+/// The fewest samples a `transient` must record: the Hann window of its spectra needs 3.
+const MIN_SAMPLES: u64 = 3;
 
 /// The most time steps a `transient` may ask for (revolutions × steps per revolution), and the
 /// most numbers it may record (samples × 2 × nodes, 8 bytes each): guards against a typo.
@@ -67,7 +77,7 @@ enum Command {
         #[arg(long, value_name = "W", value_parser = finite_number, allow_hyphen_values = true)]
         speed: f64,
         /// Number of lowest oscillatory modes to report.
-        #[arg(long, value_name = "N", default_value_t = 12, value_parser = at_least_one)]
+        #[arg(long, value_name = "N", default_value_t = 12, value_parser = mode_count)]
         modes: usize,
         /// How frequency-dependent supports are evaluated.
         #[arg(long, value_enum, default_value_t = Policy::Exact)]
@@ -89,7 +99,7 @@ enum Command {
         #[arg(long = "order", value_name = "S", default_value = "1", value_parser = finite_number, allow_hyphen_values = true)]
         orders: Vec<f64>,
         /// Number of branches (modes) to track.
-        #[arg(long, value_name = "N", default_value_t = 6, value_parser = at_least_one)]
+        #[arg(long, value_name = "N", default_value_t = 6, value_parser = mode_count)]
         modes: usize,
         /// How frequency-dependent supports are evaluated.
         #[arg(long, value_enum, default_value_t = Policy::Exact)]
@@ -281,6 +291,31 @@ fn at_least_one(text: &str) -> Result<usize, String> {
     }
 }
 
+/// `--modes`: an integer from 1 to [`MAX_MODES`].
+fn mode_count(text: &str) -> Result<usize, String> {
+    let n = at_least_one(text)?;
+    if n > MAX_MODES {
+        return Err(format!("`{text}` is too many (at most {MAX_MODES})"));
+    }
+    Ok(n)
+}
+
+/// A number as messages show it: as Rust writes it when that is short (1e-4 ≤ |v| < 1e6, 0,
+/// NaN, ±inf), else in exponent form (`1.7e308`): never hundreds of digits. The library's
+/// messages write numbers the same way.
+struct Compact(f64);
+
+impl fmt::Display for Compact {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs()) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
+
 /// The speeds of a `--speeds` range [rad/s].
 #[derive(Debug, Clone)]
 struct Speeds(Vec<f64>);
@@ -307,12 +342,18 @@ fn speed_range(text: &str) -> Result<Speeds, String> {
     }
     if start >= stop {
         return Err(format!(
-            "START ({start}) must be less than STOP ({stop}) when N > 1"
+            "START ({}) must be less than STOP ({}) when N > 1",
+            Compact(start),
+            Compact(stop)
         ));
     }
     let step = (stop - start) / (n - 1) as f64;
     if !step.is_finite() {
-        return Err(format!("the range {start} to {stop} is too wide"));
+        return Err(format!(
+            "the range {} to {} is too wide",
+            Compact(start),
+            Compact(stop)
+        ));
     }
     Ok(Speeds(
         (0..n)
@@ -327,15 +368,103 @@ fn speed_range(text: &str) -> Result<Speeds, String> {
     ))
 }
 
-// --- Output -----------------------------------------------------------------------------------
+// --- Failures ---------------------------------------------------------------------------------
 
-/// A number that JSON can hold: NaN and infinities become `null` (and −0 becomes 0).
-fn json_number(value: f64) -> Option<f64> {
-    value.is_finite().then_some(value + 0.0)
+/// Why a run failed; it decides the exit code (docs/cli.md, "Exit codes"). Usage errors that
+/// clap finds exit with 2 before any of this.
+#[derive(Debug)]
+enum Failure {
+    /// The input is rejected before any analysis runs: the model file cannot be read or is
+    /// invalid, or an option does not fit the model. Exit code 2.
+    Input(String),
+    /// The analysis of a valid input fails, or its result is not finite. Exit code 1.
+    Analysis(String),
 }
 
-fn json_numbers(values: &[f64]) -> Vec<Option<f64>> {
-    values.iter().copied().map(json_number).collect()
+impl Failure {
+    fn exit_code(&self) -> u8 {
+        match self {
+            Failure::Input(_) => 2,
+            Failure::Analysis(_) => 1,
+        }
+    }
+
+    fn message(&self) -> &str {
+        match self {
+            Failure::Input(m) | Failure::Analysis(m) => m,
+        }
+    }
+}
+
+/// A number of the output that is not finite, and the key it would be written at.
+#[derive(Debug)]
+struct NonFinite {
+    key: String,
+    value: f64,
+}
+
+/// The output has a number that is not finite: the analysis `what` of `model` failed.
+fn non_finite<'a>(what: &'static str, model: &'a Path) -> impl Fn(NonFinite) -> Failure + 'a {
+    move |NonFinite { key, value }| {
+        Failure::Analysis(format!(
+            "{what} of {}: the result is not finite: {key} = {value} (nothing is written; check \
+             the model's values and the options: a value far out of range gives no meaningful \
+             result)",
+            model.display()
+        ))
+    }
+}
+
+/// The analysis `what` of `model` failed with a library error.
+fn analysis<'a>(what: &'static str, model: &'a Path) -> impl Fn(rotordyn::Error) -> Failure + 'a {
+    move |e| Failure::Analysis(format!("{what} of {}: {e}", model.display()))
+}
+
+// --- Output -----------------------------------------------------------------------------------
+
+/// A number of the output at `key`: finite (and −0 written as 0), else [`NonFinite`].
+fn num(key: &str, value: f64) -> Result<f64, NonFinite> {
+    if value.is_finite() {
+        Ok(value + 0.0)
+    } else {
+        Err(NonFinite {
+            key: key.to_owned(),
+            value,
+        })
+    }
+}
+
+/// The numbers of the array at `key`, each as [`num`].
+fn nums(key: &str, values: &[f64]) -> Result<Vec<f64>, NonFinite> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            if v.is_finite() {
+                Ok(v + 0.0)
+            } else {
+                Err(NonFinite {
+                    key: format!("{key}[{i}]"),
+                    value: v,
+                })
+            }
+        })
+        .collect()
+}
+
+/// An optional number at `key`: `None` is written as null, a number as [`num`].
+fn opt(key: &str, value: Option<f64>) -> Result<Option<f64>, NonFinite> {
+    value.map(|v| num(key, v)).transpose()
+}
+
+/// The largest real part of the eigenvalues at `key`: null if there are none (−∞), else as
+/// [`num`].
+fn max_real_part(key: &str, value: f64) -> Result<Option<f64>, NonFinite> {
+    if value == f64::NEG_INFINITY {
+        Ok(None)
+    } else {
+        num(key, value).map(Some)
+    }
 }
 
 #[derive(Serialize)]
@@ -344,23 +473,23 @@ struct StaticOutput {
     support_model: &'static str,
     /// The frequency of `--frozen-at` [rad/s], else null.
     frozen_at: Option<f64>,
-    total_mass: Option<f64>,
-    gravity: [Option<f64>; 3],
+    total_mass: f64,
+    gravity: [f64; 3],
     nodes: Vec<NodeOutput>,
     support_forces: Vec<SupportForceOutput>,
     constraint_reactions: Vec<ReactionOutput>,
-    condition: Option<f64>,
+    condition: f64,
 }
 
 #[derive(Serialize)]
 struct NodeOutput {
     node: usize,
-    z: Option<f64>,
-    x: Option<f64>,
-    y: Option<f64>,
-    axial: Option<f64>,
-    theta_x: Option<f64>,
-    theta_y: Option<f64>,
+    z: f64,
+    x: f64,
+    y: f64,
+    axial: f64,
+    theta_x: f64,
+    theta_y: f64,
 }
 
 #[derive(Serialize)]
@@ -368,63 +497,67 @@ struct SupportForceOutput {
     support: usize,
     node: usize,
     sensor_node: usize,
-    fx: Option<f64>,
-    fy: Option<f64>,
+    fx: f64,
+    fy: f64,
 }
 
 #[derive(Serialize)]
 struct ReactionOutput {
     node: usize,
     dof: &'static str,
-    value: Option<f64>,
+    value: f64,
 }
 
 #[derive(Serialize)]
 struct ModalOutput {
-    speed: Option<f64>,
+    speed: f64,
     policy: &'static str,
     solver: &'static str,
     modes: Vec<ModeOutput>,
     heavily_damped: Vec<ModeOutput>,
-    overdamped: Vec<Option<f64>>,
+    overdamped: Vec<f64>,
     stability: StabilityOutput,
 }
 
 #[derive(Serialize)]
 struct ModeOutput {
-    damped_frequency: Option<f64>,
-    natural_frequency: Option<f64>,
-    damping_ratio: Option<f64>,
-    log_dec: Option<f64>,
+    damped_frequency: f64,
+    natural_frequency: f64,
+    damping_ratio: f64,
+    log_dec: f64,
     whirl: &'static str,
-    whirl_ratio: Option<f64>,
+    whirl_ratio: f64,
+    /// Null if no support depends on frequency outside an exact model.
     support_frequency: Option<f64>,
-    residual: Option<f64>,
+    residual: f64,
 }
 
 #[derive(Serialize)]
 struct StabilityOutput {
+    /// Null if no eigenvalue was computed.
     max_real_part: Option<f64>,
     stable: bool,
     least_damped: Option<usize>,
     complete: bool,
     reliable: bool,
-    residual: Option<f64>,
+    residual: f64,
 }
 
 #[derive(Serialize)]
 struct CampbellOutput {
-    speeds: Vec<Option<f64>>,
-    orders: Vec<Option<f64>>,
+    speeds: Vec<f64>,
+    orders: Vec<f64>,
     policy: &'static str,
     solver: &'static str,
     branches: Vec<BranchOutput>,
     critical_speeds: Vec<CriticalSpeedOutput>,
     stability_threshold: Option<f64>,
     stable: Vec<bool>,
+    /// Null at a speed without any eigenvalue.
     max_real_part: Vec<Option<f64>>,
 }
 
+/// One tracked branch; null where the branch has no mode (its mode turned overdamped).
 #[derive(Serialize)]
 struct BranchOutput {
     whirl: &'static str,
@@ -438,20 +571,20 @@ struct BranchOutput {
 #[derive(Serialize)]
 struct CriticalSpeedOutput {
     branch: usize,
-    order: Option<f64>,
-    speed: Option<f64>,
-    frequency: Option<f64>,
+    order: f64,
+    speed: f64,
+    frequency: f64,
     whirl: &'static str,
-    whirl_ratio: Option<f64>,
+    whirl_ratio: f64,
     refined: bool,
-    accuracy: Option<f64>,
+    accuracy: f64,
 }
 
 #[derive(Serialize)]
 struct UnbalanceOutput {
     /// The model file, as given on the command line.
     model: String,
-    speeds: Vec<Option<f64>>,
+    speeds: Vec<f64>,
     unbalances: Vec<UnbalanceItemOutput>,
     damping: Option<DampingOutput>,
     nodes: Vec<ResponseNodeOutput>,
@@ -460,14 +593,14 @@ struct UnbalanceOutput {
 #[derive(Serialize)]
 struct UnbalanceItemOutput {
     node: usize,
-    magnitude: Option<f64>,
-    phase: Option<f64>,
+    magnitude: f64,
+    phase: f64,
 }
 
 #[derive(Serialize)]
 struct DampingOutput {
-    eta: Option<f64>,
-    beta: Option<f64>,
+    eta: f64,
+    beta: f64,
     /// `"structural"` or `"with_supports_at"`.
     basis: &'static str,
     /// The frequency of `"with_supports_at"` [rad/s], else null.
@@ -477,7 +610,7 @@ struct DampingOutput {
 #[derive(Serialize)]
 struct ResponseNodeOutput {
     node: usize,
-    z: Option<f64>,
+    z: f64,
     x: BodeOutput,
     y: BodeOutput,
     orbit: OrbitOutput,
@@ -486,18 +619,18 @@ struct ResponseNodeOutput {
 /// `q(t) = amplitude cos(Ωt + phase)` at each speed.
 #[derive(Serialize)]
 struct BodeOutput {
-    amplitude: Vec<Option<f64>>,
-    phase: Vec<Option<f64>>,
+    amplitude: Vec<f64>,
+    phase: Vec<f64>,
 }
 
 /// The orbit ellipse at each speed.
 #[derive(Serialize)]
 struct OrbitOutput {
-    major: Vec<Option<f64>>,
-    minor: Vec<Option<f64>>,
-    orientation: Vec<Option<f64>>,
-    forward_radius: Vec<Option<f64>>,
-    backward_radius: Vec<Option<f64>>,
+    major: Vec<f64>,
+    minor: Vec<f64>,
+    orientation: Vec<f64>,
+    forward_radius: Vec<f64>,
+    backward_radius: Vec<f64>,
     whirl: Vec<&'static str>,
 }
 
@@ -505,12 +638,12 @@ struct OrbitOutput {
 struct TransientOutput {
     /// The model file, as given on the command line.
     model: String,
-    speed: Option<f64>,
-    time_step: Option<f64>,
+    speed: f64,
+    time_step: f64,
     /// Time step × decimation.
-    sample_interval: Option<f64>,
-    revolutions: Option<f64>,
-    discarded_revolutions: Option<f64>,
+    sample_interval: f64,
+    revolutions: f64,
+    discarded_revolutions: f64,
     steps_per_revolution: usize,
     decimation: usize,
     dynamics: String,
@@ -519,17 +652,17 @@ struct TransientOutput {
     start: String,
     sample_count: usize,
     /// The bin spacing of the spectra [rad/s].
-    frequency_resolution: Option<f64>,
+    frequency_resolution: f64,
     /// With `--samples`, else null.
-    times: Option<Vec<Option<f64>>>,
+    times: Option<Vec<f64>>,
     nodes: Vec<TransientNodeOutput>,
 }
 
 #[derive(Serialize)]
 struct TransientNodeOutput {
     node: usize,
-    z: Option<f64>,
-    static_displacement: [Option<f64>; 2],
+    z: f64,
+    static_displacement: [f64; 2],
     orbit: TimeOrbitOutput,
     x: SpectrumOutput,
     y: SpectrumOutput,
@@ -540,207 +673,289 @@ struct TransientNodeOutput {
 /// [`Orbit`]: the extent of the recorded motion.
 #[derive(Serialize)]
 struct TimeOrbitOutput {
-    centre: [Option<f64>; 2],
-    peak_to_peak: [Option<f64>; 2],
-    max_radius: Option<f64>,
+    centre: [f64; 2],
+    peak_to_peak: [f64; 2],
+    max_radius: f64,
 }
 
 /// The Hann spectrum of one direction.
 #[derive(Serialize)]
 struct SpectrumOutput {
+    /// Null without content above DC.
     dominant: Option<PeakOutput>,
+    /// Null if |W| lies above the Nyquist frequency of the samples.
     amplitude_1x: Option<f64>,
+    /// Null likewise.
     ratio_1x: Option<f64>,
 }
 
 #[derive(Serialize)]
 struct PeakOutput {
-    frequency: Option<f64>,
-    interpolated_frequency: Option<f64>,
-    amplitude: Option<f64>,
+    frequency: f64,
+    interpolated_frequency: f64,
+    amplitude: f64,
 }
 
 #[derive(Serialize)]
 struct SamplesOutput {
-    x: Vec<Option<f64>>,
-    y: Vec<Option<f64>>,
+    x: Vec<f64>,
+    y: Vec<f64>,
 }
 
-fn static_output(rotor: &Rotor, frozen_at: Option<f64>, solution: &StaticSolution) -> StaticOutput {
+/// Two numbers `[x, y]` at `key`.
+fn pair(key: &str, [x, y]: [f64; 2]) -> Result<[f64; 2], NonFinite> {
+    Ok([num(&format!("{key}[0]"), x)?, num(&format!("{key}[1]"), y)?])
+}
+
+fn static_output(
+    rotor: &Rotor,
+    frozen_at: Option<f64>,
+    solution: &StaticSolution,
+) -> Result<StaticOutput, NonFinite> {
     let nodes = solution
         .displacements
         .iter()
         .zip(rotor.node_positions())
         .enumerate()
-        .map(|(node, (q, &z))| NodeOutput {
-            node,
-            z: json_number(z),
-            x: json_number(q[0]),
-            y: json_number(q[1]),
-            axial: json_number(q[2]),
-            theta_x: json_number(q[3]),
-            theta_y: json_number(q[4]),
+        .map(|(node, (q, &z))| {
+            let at = |field: &str| format!("nodes[{node}].{field}");
+            Ok(NodeOutput {
+                node,
+                z: num(&at("z"), z)?,
+                x: num(&at("x"), q[0])?,
+                y: num(&at("y"), q[1])?,
+                axial: num(&at("axial"), q[2])?,
+                theta_x: num(&at("theta_x"), q[3])?,
+                theta_y: num(&at("theta_y"), q[4])?,
+            })
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
     let support_forces = solution
         .support_forces
         .iter()
         .zip(rotor.supports())
         .enumerate()
-        .map(|(support, (f, at))| SupportForceOutput {
-            support,
-            node: at.node,
-            sensor_node: at.sensor_node,
-            fx: json_number(f[0]),
-            fy: json_number(f[1]),
+        .map(|(support, (f, at))| {
+            Ok(SupportForceOutput {
+                support,
+                node: at.node,
+                sensor_node: at.sensor_node,
+                fx: num(&format!("support_forces[{support}].fx"), f[0])?,
+                fy: num(&format!("support_forces[{support}].fy"), f[1])?,
+            })
         })
-        .collect();
+        .collect::<Result<_, _>>()?;
     let constraint_reactions = solution
         .constraint_reactions
         .iter()
-        .map(|r| ReactionOutput {
-            node: r.node,
-            dof: r.dof.name(),
-            value: json_number(r.value),
+        .enumerate()
+        .map(|(i, r)| {
+            Ok(ReactionOutput {
+                node: r.node,
+                dof: r.dof.name(),
+                value: num(&format!("constraint_reactions[{i}].value"), r.value)?,
+            })
         })
-        .collect();
-    StaticOutput {
+        .collect::<Result<_, _>>()?;
+    let [gx, gy, gz] = rotor.gravity();
+    Ok(StaticOutput {
         support_model: if frozen_at.is_some() {
             "frozen_at"
         } else {
             "consistent"
         },
-        frozen_at,
-        total_mass: json_number(rotor.total_mass()),
-        gravity: rotor.gravity().map(json_number),
+        frozen_at: opt("frozen_at", frozen_at)?,
+        total_mass: num("total_mass", rotor.total_mass())?,
+        gravity: [
+            num("gravity[0]", gx)?,
+            num("gravity[1]", gy)?,
+            num("gravity[2]", gz)?,
+        ],
         nodes,
         support_forces,
         constraint_reactions,
-        condition: json_number(solution.condition),
-    }
+        condition: num("condition", solution.condition)?,
+    })
 }
 
-fn modal_output(policy: Policy, solution: &ModalSolution) -> ModalOutput {
-    let modes = |modes: &[rotordyn::Mode]| {
-        modes
-            .iter()
-            .map(|m| ModeOutput {
-                damped_frequency: json_number(m.damped_frequency),
-                natural_frequency: json_number(m.natural_frequency),
-                damping_ratio: json_number(m.damping_ratio),
-                log_dec: json_number(m.log_dec),
+/// The modes at `key` (`modes`, `heavily_damped`).
+fn mode_outputs(key: &str, modes: &[rotordyn::Mode]) -> Result<Vec<ModeOutput>, NonFinite> {
+    modes
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            let at = |field: &str| format!("{key}[{i}].{field}");
+            Ok(ModeOutput {
+                damped_frequency: num(&at("damped_frequency"), m.damped_frequency)?,
+                natural_frequency: num(&at("natural_frequency"), m.natural_frequency)?,
+                damping_ratio: num(&at("damping_ratio"), m.damping_ratio)?,
+                log_dec: num(&at("log_dec"), m.log_dec)?,
                 whirl: m.whirl.name(),
-                whirl_ratio: json_number(m.whirl_ratio),
-                support_frequency: m.support_frequency.and_then(json_number),
-                residual: json_number(m.residual),
+                whirl_ratio: num(&at("whirl_ratio"), m.whirl_ratio)?,
+                support_frequency: opt(&at("support_frequency"), m.support_frequency)?,
+                residual: num(&at("residual"), m.residual)?,
             })
-            .collect()
-    };
+        })
+        .collect()
+}
+
+fn modal_output(policy: Policy, solution: &ModalSolution) -> Result<ModalOutput, NonFinite> {
     let stability = &solution.stability;
-    ModalOutput {
-        speed: json_number(solution.speed),
+    Ok(ModalOutput {
+        speed: num("speed", solution.speed)?,
         policy: policy.name(),
         solver: solution.solver.name(),
-        modes: modes(&solution.modes),
-        heavily_damped: modes(&solution.heavily_damped),
-        overdamped: json_numbers(&solution.overdamped),
+        modes: mode_outputs("modes", &solution.modes)?,
+        heavily_damped: mode_outputs("heavily_damped", &solution.heavily_damped)?,
+        overdamped: nums("overdamped", &solution.overdamped)?,
         stability: StabilityOutput {
-            max_real_part: json_number(stability.max_real_part),
+            max_real_part: max_real_part("stability.max_real_part", stability.max_real_part)?,
             stable: stability.stable,
             least_damped: stability.least_damped,
             complete: stability.complete,
             reliable: stability.reliable,
-            residual: json_number(stability.residual),
+            residual: num("stability.residual", stability.residual)?,
         },
-    }
+    })
 }
 
-fn campbell_output(orders: &[f64], policy: Policy, diagram: &CampbellDiagram) -> CampbellOutput {
-    CampbellOutput {
-        speeds: json_numbers(&diagram.speeds),
-        orders: json_numbers(orders),
+/// The values of a branch at `key` at each speed: null where the branch has no mode (`present`
+/// false, the library's NaN), else finite.
+fn branch_values(
+    key: &str,
+    values: &[f64],
+    present: &[bool],
+) -> Result<Vec<Option<f64>>, NonFinite> {
+    values
+        .iter()
+        .zip(present)
+        .enumerate()
+        .map(|(s, (&v, &present))| present.then(|| num(&format!("{key}[{s}]"), v)).transpose())
+        .collect()
+}
+
+fn campbell_output(
+    orders: &[f64],
+    policy: Policy,
+    diagram: &CampbellDiagram,
+) -> Result<CampbellOutput, NonFinite> {
+    let branches = diagram
+        .branches
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            // The library marks a speed where the branch has no mode by NaN.
+            let present: Vec<bool> = b.damped_frequency.iter().map(|w| !w.is_nan()).collect();
+            let at = |field: &str| format!("branches[{i}].{field}");
+            Ok(BranchOutput {
+                whirl: b.whirl.name(),
+                damped_frequency: branch_values(
+                    &at("damped_frequency"),
+                    &b.damped_frequency,
+                    &present,
+                )?,
+                log_dec: branch_values(&at("log_dec"), &b.log_dec, &present)?,
+                damping_ratio: branch_values(&at("damping_ratio"), &b.damping_ratio, &present)?,
+                whirl_per_speed: b.whirl_per_speed.iter().map(|w| w.name()).collect(),
+                whirl_ratio: branch_values(&at("whirl_ratio"), &b.whirl_ratio, &present)?,
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let critical_speeds = diagram
+        .critical_speeds
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let at = |field: &str| format!("critical_speeds[{i}].{field}");
+            Ok(CriticalSpeedOutput {
+                branch: c.branch,
+                order: num(&at("order"), c.order)?,
+                speed: num(&at("speed"), c.speed)?,
+                frequency: num(&at("frequency"), c.frequency)?,
+                whirl: c.whirl.name(),
+                whirl_ratio: num(&at("whirl_ratio"), c.whirl_ratio)?,
+                refined: c.refined,
+                accuracy: num(&at("accuracy"), c.accuracy)?,
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(CampbellOutput {
+        speeds: nums("speeds", &diagram.speeds)?,
+        orders: nums("orders", orders)?,
         policy: policy.name(),
         solver: diagram.solver.name(),
-        branches: diagram
-            .branches
-            .iter()
-            .map(|b| BranchOutput {
-                whirl: b.whirl.name(),
-                damped_frequency: json_numbers(&b.damped_frequency),
-                log_dec: json_numbers(&b.log_dec),
-                damping_ratio: json_numbers(&b.damping_ratio),
-                whirl_per_speed: b.whirl_per_speed.iter().map(|w| w.name()).collect(),
-                whirl_ratio: json_numbers(&b.whirl_ratio),
-            })
-            .collect(),
-        critical_speeds: diagram
-            .critical_speeds
-            .iter()
-            .map(|c| CriticalSpeedOutput {
-                branch: c.branch,
-                order: json_number(c.order),
-                speed: json_number(c.speed),
-                frequency: json_number(c.frequency),
-                whirl: c.whirl.name(),
-                whirl_ratio: json_number(c.whirl_ratio),
-                refined: c.refined,
-                accuracy: json_number(c.accuracy),
-            })
-            .collect(),
-        stability_threshold: diagram.stability_threshold.and_then(json_number),
+        branches,
+        critical_speeds,
+        stability_threshold: opt("stability_threshold", diagram.stability_threshold)?,
         stable: diagram.stable.clone(),
-        max_real_part: json_numbers(&diagram.max_real_part),
-    }
+        max_real_part: diagram
+            .max_real_part
+            .iter()
+            .enumerate()
+            .map(|(s, &v)| max_real_part(&format!("max_real_part[{s}]"), v))
+            .collect::<Result<_, _>>()?,
+    })
 }
 
-/// The Bode data of one DOF: `amplitudes[s]` at each speed.
-fn bode_output(amplitudes: impl Iterator<Item = Complex64> + Clone) -> BodeOutput {
-    BodeOutput {
-        amplitude: amplitudes.clone().map(|q| json_number(q.norm())).collect(),
-        phase: amplitudes.map(|q| json_number(q.arg())).collect(),
-    }
+/// The Bode data at `key` of one DOF: `amplitudes[s]` at each speed.
+fn bode_output(key: &str, amplitudes: &[Complex64]) -> Result<BodeOutput, NonFinite> {
+    let amplitude: Vec<f64> = amplitudes.iter().map(|q| q.norm()).collect();
+    let phase: Vec<f64> = amplitudes.iter().map(|q| q.arg()).collect();
+    Ok(BodeOutput {
+        amplitude: nums(&format!("{key}.amplitude"), &amplitude)?,
+        phase: nums(&format!("{key}.phase"), &phase)?,
+    })
 }
 
 fn response_node_output(
     rotor: &Rotor,
+    k: usize,
     node: usize,
     responses: &[Vec<Complex64>],
-) -> ResponseNodeOutput {
-    let dof = |d: Dof| responses.iter().map(move |q| q[d.global(node)]);
-    let ellipses: Vec<Ellipse> = dof(Dof::X)
-        .zip(dof(Dof::Y))
-        .map(|(x, y)| Ellipse::from_amplitudes(x, y))
+) -> Result<ResponseNodeOutput, NonFinite> {
+    let dof = |d: Dof| -> Vec<Complex64> { responses.iter().map(|q| q[d.global(node)]).collect() };
+    let (x, y) = (dof(Dof::X), dof(Dof::Y));
+    let ellipses: Vec<Ellipse> = x
+        .iter()
+        .zip(&y)
+        .map(|(&x, &y)| Ellipse::from_amplitudes(x, y))
         .collect();
-    let field = |f: fn(&Ellipse) -> f64| ellipses.iter().map(|e| json_number(f(e))).collect();
-    ResponseNodeOutput {
+    let at = |field: &str| format!("nodes[{k}].{field}");
+    let field = |name: &str, f: fn(&Ellipse) -> f64| {
+        let values: Vec<f64> = ellipses.iter().map(f).collect();
+        nums(&at(&format!("orbit.{name}")), &values)
+    };
+    Ok(ResponseNodeOutput {
         node,
-        z: json_number(rotor.node_positions()[node]),
-        x: bode_output(dof(Dof::X)),
-        y: bode_output(dof(Dof::Y)),
+        z: num(&at("z"), rotor.node_positions()[node])?,
+        x: bode_output(&at("x"), &x)?,
+        y: bode_output(&at("y"), &y)?,
         orbit: OrbitOutput {
-            major: field(|e| e.major),
-            minor: field(|e| e.minor),
-            orientation: field(|e| e.orientation),
-            forward_radius: field(|e| e.forward_radius),
-            backward_radius: field(|e| e.backward_radius),
+            major: field("major", |e| e.major)?,
+            minor: field("minor", |e| e.minor)?,
+            orientation: field("orientation", |e| e.orientation)?,
+            forward_radius: field("forward_radius", |e| e.forward_radius)?,
+            backward_radius: field("backward_radius", |e| e.backward_radius)?,
             // The amplitudes are those of e^{jΩt}, Ω the signed spin: the ellipse's sense is
             // relative to the spin (forward: turning with it), for either sign of Ω.
             whirl: ellipses.iter().map(|e| e.whirl.name()).collect(),
         },
-    }
+    })
 }
 
-fn damping_output((damping, basis): (RayleighDamping, RayleighBasis)) -> DampingOutput {
+fn damping_output(
+    (damping, basis): (RayleighDamping, RayleighBasis),
+) -> Result<DampingOutput, NonFinite> {
     let (name, frequency) = match basis {
         RayleighBasis::WithSupportsAt { frequency } => ("with_supports_at", Some(frequency)),
         _ => ("structural", None),
     };
-    DampingOutput {
-        eta: json_number(damping.eta),
-        beta: json_number(damping.beta),
+    Ok(DampingOutput {
+        eta: num("damping.eta", damping.eta)?,
+        beta: num("damping.beta", damping.beta)?,
         basis: name,
-        basis_frequency: frequency.and_then(json_number),
-    }
+        basis_frequency: opt("damping.basis_frequency", frequency)?,
+    })
 }
 
 /// The nodes reported by default: those of the unbalances, disks and supports (actuators and
@@ -763,9 +978,9 @@ fn default_nodes(rotor: &Rotor, unbalance: &UnbalanceLoad) -> Vec<usize> {
     nodes
 }
 
-/// Prefixes a model error with the file's name.
-fn in_file(model: &Path) -> impl Fn(rotordyn::Error) -> String + Copy + '_ {
-    move |e| format!("{}: {e}", model.display())
+/// A model file error, prefixed with the file's name: an input error.
+fn in_file(model: &Path) -> impl Fn(rotordyn::Error) -> Failure + Copy + '_ {
+    move |e| Failure::Input(format!("{}: {e}", model.display()))
 }
 
 /// The `--node` options, checked against the rotor, or `default()` without any.
@@ -773,7 +988,7 @@ fn output_nodes(
     rotor: &Rotor,
     requested: &[usize],
     default: impl FnOnce() -> Vec<usize>,
-) -> Result<Vec<usize>, String> {
+) -> Result<Vec<usize>, Failure> {
     if requested.is_empty() {
         return Ok(default());
     }
@@ -781,63 +996,71 @@ fn output_nodes(
         .iter()
         .map(|&k| rotor.node_at(k, "--node"))
         .collect::<rotordyn::Result<_>>()
-        .map_err(|e| e.to_string())
+        .map_err(|e| Failure::Input(e.to_string()))
 }
 
 fn unbalance_output(
     model: &Path,
     speeds: &[f64],
     requested: &[usize],
-) -> Result<UnbalanceOutput, String> {
+) -> Result<UnbalanceOutput, Failure> {
     let (file, rotor) = load(model)?;
     let in_file = in_file(model);
     let unbalance = file
         .unbalance_load(&rotor)
         .map_err(in_file)?
         .ok_or_else(|| {
-            format!(
+            Failure::Input(format!(
                 "{}: the model has no [[unbalance]]: nothing to respond to",
                 model.display()
-            )
+            ))
         })?;
-    let damping = file.rayleigh_damping(&rotor).map_err(in_file)?;
     let nodes = output_nodes(&rotor, requested, || default_nodes(&rotor, &unbalance))?;
-    let analysis_error =
-        |e: rotordyn::Error| format!("unbalance response of {}: {e}", model.display());
-    let mut response = HarmonicResponse::new(&rotor).map_err(analysis_error)?;
+    let what = "unbalance response";
+    let analysis_error = analysis(what, model);
+    // The damping ratios' modal analysis runs here: an analysis, not the file's validity.
+    let damping = file.rayleigh_damping(&rotor).map_err(&analysis_error)?;
+    let mut response = HarmonicResponse::new(&rotor).map_err(&analysis_error)?;
     if let Some((damping, basis)) = damping {
-        let c = damping.matrix(&rotor, basis).map_err(analysis_error)?;
-        response = response.damping(&c).map_err(analysis_error)?;
+        let c = damping.matrix(&rotor, basis).map_err(&analysis_error)?;
+        response = response.damping(&c).map_err(&analysis_error)?;
     }
     let responses = response
         .unbalance_sweep(&unbalance, speeds)
-        .map_err(analysis_error)?;
-    Ok(UnbalanceOutput {
-        model: model.display().to_string(),
-        speeds: json_numbers(speeds),
-        unbalances: unbalance
-            .unbalances()
-            .iter()
-            .map(|u| UnbalanceItemOutput {
-                node: u.node,
-                magnitude: json_number(u.magnitude),
-                phase: json_number(u.phase),
-            })
-            .collect(),
-        damping: damping.map(damping_output),
-        nodes: nodes
-            .into_iter()
-            .map(|node| response_node_output(&rotor, node, &responses))
-            .collect(),
-    })
+        .map_err(&analysis_error)?;
+    let output = || -> Result<UnbalanceOutput, NonFinite> {
+        Ok(UnbalanceOutput {
+            model: model.display().to_string(),
+            speeds: nums("speeds", speeds)?,
+            unbalances: unbalance
+                .unbalances()
+                .iter()
+                .enumerate()
+                .map(|(i, u)| {
+                    Ok(UnbalanceItemOutput {
+                        node: u.node,
+                        magnitude: num(&format!("unbalances[{i}].magnitude"), u.magnitude)?,
+                        phase: num(&format!("unbalances[{i}].phase"), u.phase)?,
+                    })
+                })
+                .collect::<Result<_, _>>()?,
+            damping: damping.map(damping_output).transpose()?,
+            nodes: nodes
+                .iter()
+                .enumerate()
+                .map(|(k, &node)| response_node_output(&rotor, k, node, &responses))
+                .collect::<Result<_, _>>()?,
+        })
+    };
+    output().map_err(non_finite(what, model))
 }
 
 /// The message of a failed time response; a divergence names its node and direction and hints
-/// at the likely cause.
-fn transient_error(model: &Path, rotor: &Rotor, dynamics: Dynamics, e: rotordyn::Error) -> String {
+/// at the likely cause, for the model at hand.
+fn transient_error(model: &Path, rotor: &Rotor, dynamics: Dynamics, e: rotordyn::Error) -> Failure {
     let message = format!("transient response of {}: {e}", model.display());
     let rotordyn::Error::Diverged { dof, .. } = e else {
-        return message;
+        return Failure::Analysis(message);
     };
     let place = if dof < rotor.n_dofs() {
         let (node, d) = Dof::of_global(dof);
@@ -845,36 +1068,60 @@ fn transient_error(model: &Path, rotor: &Rotor, dynamics: Dynamics, e: rotordyn:
     } else {
         format!("internal support state {}", dof - rotor.n_dofs())
     };
-    let hint = match dynamics {
-        Dynamics::Exact => {
+    let magnetic = rotor
+        .supports()
+        .iter()
+        .any(|s| s.support.dynamics().is_some());
+    let hint = match (magnetic, dynamics) {
+        (true, Dynamics::Exact) => {
             "the exact closed loop is unstable at this speed (see `rotordyn modal`); try \
              `--dynamics frozen`, the paper's support coefficients frozen at the speed"
         }
-        Dynamics::Frozen => {
+        (true, Dynamics::Frozen) => {
             "the rotor on the frozen support coefficients is unstable at this speed (see \
              `rotordyn modal --policy running-speed`)"
         }
+        (false, _) => {
+            "the rotor is unstable at this speed, or its response exceeds 1 m: see `rotordyn \
+             modal` for a mode with a negative damping ratio, and check the bearings' damping \
+             and cross-coupled stiffness, the [rayleigh_damping] and the unbalances; if the \
+             rotor is stable there, try a smaller time step (more --steps-per-rev)"
+        }
     };
-    format!("{message} ({place}): {hint}")
+    Failure::Analysis(format!("{message} ({place}): {hint}"))
 }
 
-/// The Hann spectrum of one recorded direction, its mean (the static part) removed.
-fn spectrum_output(samples: &[f64], interval: f64, speed: f64) -> rotordyn::Result<SpectrumOutput> {
+/// The Hann spectrum at `key` of one recorded direction, its mean (the static part) removed.
+fn spectrum_output(
+    key: &str,
+    samples: &[f64],
+    interval: f64,
+    speed: f64,
+) -> rotordyn::Result<Result<SpectrumOutput, NonFinite>> {
     let spectrum = Spectrum::of_zero_mean(samples, interval, Window::Hann)?;
-    let peak = |p: Peak| PeakOutput {
-        frequency: json_number(p.frequency),
-        interpolated_frequency: json_number(p.interpolated_frequency),
-        amplitude: json_number(p.amplitude),
+    let output = || {
+        let peak = |p: Peak| -> Result<PeakOutput, NonFinite> {
+            let at = |field: &str| format!("{key}.dominant.{field}");
+            Ok(PeakOutput {
+                frequency: num(&at("frequency"), p.frequency)?,
+                interpolated_frequency: num(
+                    &at("interpolated_frequency"),
+                    p.interpolated_frequency,
+                )?,
+                amplitude: num(&at("amplitude"), p.amplitude)?,
+            })
+        };
+        // 1X above the Nyquist frequency of the samples: not resolved, null.
+        Ok(SpectrumOutput {
+            dominant: spectrum.dominant().map(peak).transpose()?,
+            amplitude_1x: opt(
+                &format!("{key}.amplitude_1x"),
+                spectrum.amplitude_at(speed.abs()).ok(),
+            )?,
+            ratio_1x: opt(&format!("{key}.ratio_1x"), spectrum.ratio(speed.abs()).ok())?,
+        })
     };
-    // 1X above the Nyquist frequency of the samples: not resolved, null.
-    Ok(SpectrumOutput {
-        dominant: spectrum.dominant().map(peak),
-        amplitude_1x: spectrum
-            .amplitude_at(speed.abs())
-            .ok()
-            .and_then(json_number),
-        ratio_1x: spectrum.ratio(speed.abs()).ok().and_then(json_number),
-    })
+    Ok(output())
 }
 
 fn transient_node_output(
@@ -882,7 +1129,7 @@ fn transient_node_output(
     history: &TimeHistory,
     k: usize,
     samples: bool,
-) -> rotordyn::Result<TransientNodeOutput> {
+) -> rotordyn::Result<Result<TransientNodeOutput, NonFinite>> {
     let node = history.nodes[k];
     let (x, y) = (&history.x[k], &history.y[k]);
     let Orbit {
@@ -890,32 +1137,107 @@ fn transient_node_output(
         peak_to_peak,
         max_radius,
     } = Orbit::from_samples(x, y)?;
-    let spectrum = |v| spectrum_output(v, history.sample_interval, history.speed);
-    Ok(TransientNodeOutput {
-        node,
-        z: json_number(rotor.node_positions()[node]),
-        static_displacement: history.static_displacement[k].map(json_number),
-        orbit: TimeOrbitOutput {
-            centre: centre.map(json_number),
-            peak_to_peak: peak_to_peak.map(json_number),
-            max_radius: json_number(max_radius),
-        },
-        x: spectrum(x)?,
-        y: spectrum(y)?,
-        samples: samples.then(|| SamplesOutput {
-            x: json_numbers(x),
-            y: json_numbers(y),
-        }),
-    })
+    let at = |field: &str| format!("nodes[{k}].{field}");
+    let spectrum = |key: &str, v| spectrum_output(key, v, history.sample_interval, history.speed);
+    let (x_spectrum, y_spectrum) = (spectrum(&at("x"), x)?, spectrum(&at("y"), y)?);
+    let output = || {
+        Ok(TransientNodeOutput {
+            node,
+            z: num(&at("z"), rotor.node_positions()[node])?,
+            static_displacement: pair(&at("static_displacement"), history.static_displacement[k])?,
+            orbit: TimeOrbitOutput {
+                centre: pair(&at("orbit.centre"), centre)?,
+                peak_to_peak: pair(&at("orbit.peak_to_peak"), peak_to_peak)?,
+                max_radius: num(&at("orbit.max_radius"), max_radius)?,
+            },
+            x: x_spectrum?,
+            y: y_spectrum?,
+            samples: samples
+                .then(|| -> Result<SamplesOutput, NonFinite> {
+                    Ok(SamplesOutput {
+                        x: nums(&at("samples.x"), x)?,
+                        y: nums(&at("samples.y"), y)?,
+                    })
+                })
+                .transpose()?,
+        })
+    };
+    Ok(output())
 }
 
-fn transient_output(args: &TransientArgs) -> Result<TransientOutput, String> {
+/// The number of samples per history a `transient` records, as the library counts them: the
+/// steps from the first at or after the discarded revolutions to the last, every `decimation`-th
+/// (steps and discarded steps rounded to whole steps).
+fn recorded_samples(
+    revolutions: f64,
+    discard: f64,
+    steps_per_rev: usize,
+    decimation: usize,
+) -> u64 {
+    // Both at most MAX_STEPS (checked before): exact in f64 and u64.
+    let steps = (revolutions * steps_per_rev as f64).round().max(1.0) as u64;
+    let discarded = (discard * steps_per_rev as f64).round() as u64;
+    let decimation = decimation as u64;
+    let first = discarded.div_ceil(decimation);
+    let last = steps / decimation;
+    (last + 1).saturating_sub(first)
+}
+
+/// The checks of the `transient` options that need no model, with the documented messages.
+fn check_transient_options(args: &TransientArgs, discard: f64) -> Result<(), Failure> {
+    if args.speed == 0.0 {
+        return Err(Failure::Input(
+            "--speed 0: a transient needs a spin speed other than 0 (its time step is one \
+             revolution over --steps-per-rev)"
+                .into(),
+        ));
+    }
+    if discard >= args.revolutions {
+        return Err(Failure::Input(format!(
+            "--discard {}: discarded revolutions = {}: must be less than the revolutions run \
+             (--revolutions {})",
+            Compact(discard),
+            Compact(discard),
+            Compact(args.revolutions)
+        )));
+    }
+    let steps = args.revolutions * args.steps_per_rev as f64;
+    if steps > MAX_STEPS {
+        return Err(Failure::Input(format!(
+            "--revolutions {}: {steps:e} time steps is too many (at most {MAX_STEPS:e}: fewer \
+             revolutions or steps per revolution)",
+            Compact(args.revolutions)
+        )));
+    }
+    let samples = recorded_samples(
+        args.revolutions,
+        discard,
+        args.steps_per_rev,
+        args.decimation,
+    );
+    if samples < MIN_SAMPLES {
+        return Err(Failure::Input(format!(
+            "--revolutions {} --discard {} --steps-per-rev {} --decimation {}: {samples} \
+             recorded samples per history; a transient needs at least {MIN_SAMPLES} recorded \
+             samples (the Hann window's minimum): more revolutions or steps per revolution, \
+             fewer discarded revolutions or a smaller --decimation",
+            Compact(args.revolutions),
+            Compact(discard),
+            args.steps_per_rev,
+            args.decimation
+        )));
+    }
+    Ok(())
+}
+
+fn transient_output(args: &TransientArgs) -> Result<TransientOutput, Failure> {
     let model = &args.model;
+    let discard = args.discard.unwrap_or(args.revolutions / 2.0);
+    check_transient_options(args, discard)?;
     let (file, rotor) = load(model)?;
     let in_file = in_file(model);
     let unbalance = file.unbalance_load(&rotor).map_err(in_file)?;
     let thermal = file.thermal_load(&rotor).map_err(in_file)?;
-    let damping = file.damping_matrix(&rotor).map_err(in_file)?;
     let nodes = output_nodes(&rotor, &args.nodes, || {
         let mut disks: Vec<usize> = rotor.disks().iter().map(|d| d.node).collect();
         disks.sort_unstable();
@@ -926,21 +1248,25 @@ fn transient_output(args: &TransientArgs) -> Result<TransientOutput, String> {
             disks
         }
     })?;
-    let discard = args.discard.unwrap_or(args.revolutions / 2.0);
-    let steps = args.revolutions * args.steps_per_rev as f64;
-    let recorded = ((args.revolutions - discard).max(0.0) * args.steps_per_rev as f64
-        / args.decimation as f64
-        + 1.0)
-        * 2.0
-        * nodes.len() as f64;
-    if steps > MAX_STEPS || recorded > MAX_RECORDED {
-        return Err(format!(
-            "--revolutions {}: {steps:e} time steps recording {recorded:e} numbers is too much \
-             (at most {MAX_STEPS:e} steps and {MAX_RECORDED:e} numbers: fewer revolutions, \
-             steps per revolution or nodes, more discarded revolutions or --decimation)",
-            args.revolutions
-        ));
+    let samples = recorded_samples(
+        args.revolutions,
+        discard,
+        args.steps_per_rev,
+        args.decimation,
+    );
+    let recorded = samples as f64 * 2.0 * nodes.len() as f64;
+    if recorded > MAX_RECORDED {
+        return Err(Failure::Input(format!(
+            "--revolutions {}: recording {recorded:e} numbers ({samples} samples of x and y at \
+             {} nodes) is too many (at most {MAX_RECORDED:e}: fewer revolutions, steps per \
+             revolution or nodes, more discarded revolutions or --decimation)",
+            Compact(args.revolutions),
+            nodes.len()
+        )));
     }
+    let analysis_error = |e| transient_error(model, &rotor, args.dynamics, e);
+    // The damping ratios' modal analysis runs here: an analysis, not the file's validity.
+    let damping = file.damping_matrix(&rotor).map_err(analysis_error)?;
     let mut response = TimeResponse::new(&rotor, args.speed)
         .support_dynamics(match args.dynamics {
             Dynamics::Exact => SupportDynamics::Exact,
@@ -970,42 +1296,51 @@ fn transient_output(args: &TransientArgs) -> Result<TransientOutput, String> {
     if let Some(c) = damping {
         response = response.damping(c);
     }
-    let analysis_error = |e| transient_error(model, &rotor, args.dynamics, e);
     let time_step = response.step_size().map_err(analysis_error)?;
     let history = response.run().map_err(analysis_error)?;
     let sample_count = history.times.len();
-    Ok(TransientOutput {
-        model: model.display().to_string(),
-        speed: json_number(args.speed),
-        time_step: json_number(time_step),
-        sample_interval: json_number(history.sample_interval),
-        revolutions: json_number(args.revolutions),
-        discarded_revolutions: json_number(discard),
-        steps_per_revolution: args.steps_per_rev,
-        decimation: args.decimation,
-        dynamics: cli_name(args.dynamics),
-        static_model: cli_name(args.static_model),
-        start: cli_name(args.start),
-        sample_count,
-        frequency_resolution: json_number(
-            std::f64::consts::TAU / (sample_count as f64 * history.sample_interval),
-        ),
-        times: args.samples.then(|| json_numbers(&history.times)),
-        nodes: (0..history.nodes.len())
-            .map(|k| transient_node_output(&rotor, &history, k, args.samples))
-            .collect::<rotordyn::Result<_>>()
-            .map_err(analysis_error)?,
-    })
+    let nodes = (0..history.nodes.len())
+        .map(|k| transient_node_output(&rotor, &history, k, args.samples))
+        .collect::<rotordyn::Result<Vec<_>>>()
+        .map_err(analysis_error)?;
+    let output = || -> Result<TransientOutput, NonFinite> {
+        Ok(TransientOutput {
+            model: model.display().to_string(),
+            speed: num("speed", args.speed)?,
+            time_step: num("time_step", time_step)?,
+            sample_interval: num("sample_interval", history.sample_interval)?,
+            revolutions: num("revolutions", args.revolutions)?,
+            discarded_revolutions: num("discarded_revolutions", discard)?,
+            steps_per_revolution: args.steps_per_rev,
+            decimation: args.decimation,
+            dynamics: cli_name(args.dynamics),
+            static_model: cli_name(args.static_model),
+            start: cli_name(args.start),
+            sample_count,
+            frequency_resolution: num(
+                "frequency_resolution",
+                std::f64::consts::TAU / (sample_count as f64 * history.sample_interval),
+            )?,
+            times: args
+                .samples
+                .then(|| nums("times", &history.times))
+                .transpose()?,
+            nodes: nodes.into_iter().collect::<Result<_, _>>()?,
+        })
+    };
+    output().map_err(non_finite("transient response", model))
 }
 
 // --- Running ----------------------------------------------------------------------------------
 
-/// Reads and builds the model; the message names the file.
-fn load(path: &Path) -> Result<(ModelFile, Rotor), String> {
-    let describe = |e: rotordyn::Error| match e {
-        // Already names the path.
-        rotordyn::Error::Io { .. } => e.to_string(),
-        _ => format!("{}: {e}", path.display()),
+/// Reads and builds the model; the message names the file. Its errors are input errors.
+fn load(path: &Path) -> Result<(ModelFile, Rotor), Failure> {
+    let describe = |e: rotordyn::Error| {
+        Failure::Input(match e {
+            // Already names the path.
+            rotordyn::Error::Io { .. } => e.to_string(),
+            _ => format!("{}: {e}", path.display()),
+        })
     };
     let file = ModelFile::from_path(path).map_err(describe)?;
     let rotor = file.build().map_err(describe)?;
@@ -1023,8 +1358,8 @@ enum Output {
     Transient(TransientOutput),
 }
 
-/// Runs the command: its output, or the message of what went wrong.
-fn run(command: &Command) -> Result<Output, String> {
+/// Runs the command: its output, or what went wrong.
+fn run(command: &Command) -> Result<Output, Failure> {
     Ok(match command {
         Command::Static { model, frozen_at } => {
             let (_, rotor) = load(model)?;
@@ -1034,11 +1369,14 @@ fn run(command: &Command) -> Result<Output, String> {
                 },
                 None => StaticSupportModel::Consistent,
             };
+            let what = "static analysis";
             let solution = Statics::new(&rotor)
                 .support_model(support_model)
                 .solve()
-                .map_err(|e| format!("static analysis of {}: {e}", model.display()))?;
-            Output::Static(static_output(&rotor, *frozen_at, &solution))
+                .map_err(analysis(what, model))?;
+            Output::Static(
+                static_output(&rotor, *frozen_at, &solution).map_err(non_finite(what, model))?,
+            )
         }
         Command::Modal {
             model,
@@ -1048,14 +1386,15 @@ fn run(command: &Command) -> Result<Output, String> {
             solver,
         } => {
             let (_, rotor) = load(model)?;
+            let what = "modal analysis";
             let solution = Modal::new(&rotor)
                 .speed(*speed)
                 .modes(*modes)
                 .policy(policy.library())
                 .solver(solver.library())
                 .solve()
-                .map_err(|e| format!("modal analysis of {}: {e}", model.display()))?;
-            Output::Modal(modal_output(*policy, &solution))
+                .map_err(analysis(what, model))?;
+            Output::Modal(modal_output(*policy, &solution).map_err(non_finite(what, model))?)
         }
         Command::Campbell {
             model,
@@ -1066,6 +1405,7 @@ fn run(command: &Command) -> Result<Output, String> {
             solver,
         } => {
             let (_, rotor) = load(model)?;
+            let what = "campbell analysis";
             let diagram = Campbell::new(&rotor)
                 .speeds(speeds.0.clone())
                 .orders(orders)
@@ -1073,8 +1413,10 @@ fn run(command: &Command) -> Result<Output, String> {
                 .policy(policy.library())
                 .solver(solver.library())
                 .solve()
-                .map_err(|e| format!("campbell analysis of {}: {e}", model.display()))?;
-            Output::Campbell(campbell_output(orders, *policy, &diagram))
+                .map_err(analysis(what, model))?;
+            Output::Campbell(
+                campbell_output(orders, *policy, &diagram).map_err(non_finite(what, model))?,
+            )
         }
         Command::Unbalance {
             model,
@@ -1085,14 +1427,16 @@ fn run(command: &Command) -> Result<Output, String> {
     })
 }
 
-/// Writes the output as pretty JSON and a newline to stdout.
-fn print(output: &Output) -> Result<(), String> {
-    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
-    serde_json::to_writer_pretty(&mut out, output)
-        .map_err(|e| format!("cannot write the results: {e}"))?;
-    writeln!(out)
+/// Writes the output as pretty JSON and a newline to stdout, all at once: serialized first,
+/// so that a failure leaves stdout empty.
+fn print(output: &Output) -> Result<(), Failure> {
+    let mut json = serde_json::to_vec_pretty(output)
+        .map_err(|e| Failure::Analysis(format!("cannot write the results: {e}")))?;
+    json.push(b'\n');
+    let mut out = std::io::stdout().lock();
+    out.write_all(&json)
         .and_then(|()| out.flush())
-        .map_err(|e| format!("cannot write the results: {e}"))
+        .map_err(|e| Failure::Analysis(format!("cannot write the results: {e}")))
 }
 
 fn main() -> ExitCode {
@@ -1100,10 +1444,10 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(&cli.command).and_then(|output| print(&output)) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
+        Err(failure) => {
             // Nothing more to do if stderr is gone too.
-            let _ = writeln!(std::io::stderr(), "rotordyn: {message}");
-            ExitCode::FAILURE
+            let _ = writeln!(std::io::stderr(), "rotordyn: {}", failure.message());
+            ExitCode::from(failure.exit_code())
         }
     }
 }

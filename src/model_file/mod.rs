@@ -76,7 +76,9 @@
 //! - a file asks for at most [`MAX_ELEMENTS`] shaft elements, checked before any is built.
 //!
 //! Values in range but absurd (a 1e300 m shaft) are for the model's own checks to reject;
-//! what they let through is built as given.
+//! what they let through is built as given. The command-line runner `rotordyn` (feature
+//! `cli`) reports an error of a file with exit code 2, an error of the analysis with exit code
+//! 1, and never writes a partial or non-finite result (`docs/cli.md`, "Exit codes", "Limits").
 //!
 //! # The schema
 //!
