@@ -11,6 +11,8 @@ mod element_effects;
 mod elements;
 mod frequency_response;
 mod harmonic;
+#[cfg(feature = "serde")]
+mod hostile_input_files;
 mod loads;
 mod modal;
 mod modal_trust;

@@ -64,7 +64,9 @@
 //!
 //! # Hostile input
 //!
-//! The reader's contract, whatever the text:
+//! The reader's contract, whatever the text (the test suite checks it on randomly mutated
+//! copies of the shipped files, and on every number of them set to 0, −1, NaN, ±inf, 1e300
+//! and 1e-300: `tests/hostile_input_files.rs`):
 //!
 //! - it returns a [`ModelFile`] or an error as above, and never panics;
 //! - every number of a file it accepts is finite: `nan` and `inf` are an error at their key
