@@ -1929,6 +1929,15 @@ fn read_errors_name_their_entry_and_key() {
     let (_, _, message) = error_of(&text);
     assert!(message.contains("floating point `1e300`"), "{message}");
     assert_compact_numbers(&message);
+    // Also where the model's own message writes the number in full.
+    let text = format!("{VALID}{bearing}frequencies = [-1e300, 0.0]\n");
+    let (_, _, message) = error_of(&text);
+    assert!(
+        message.starts_with("linear_bearing[0].frequencies: "),
+        "{message}"
+    );
+    assert!(message.contains("-1e300"), "{message}");
+    assert_compact_numbers(&message);
     // ν = E/(2G) − 1 out of range: the shear modulus, naming both keys.
     let text = replace_nth(VALID, "poisson_ratio = 0.3", "shear_modulus = 1e9", 0);
     assert_error_at(&text, "shear_modulus", 0, "material[0].shear_modulus: ");

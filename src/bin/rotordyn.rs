@@ -316,6 +316,29 @@ impl fmt::Display for Compact {
     }
 }
 
+/// `message` with every number written with more than 20 digits (a huge or tiny `f64` that a
+/// message wrote as Rust's `{}` does: 1e300 with 301 digits) written as [`Compact`] instead.
+fn compact_numbers(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        out.push_str(&rest[..start]);
+        let number = &rest[start..];
+        let len = number
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(number.len());
+        let (number, after) = number.split_at(len);
+        let digits = number.chars().filter(char::is_ascii_digit).count();
+        match number.parse::<f64>() {
+            Ok(v) if digits > 20 => out.push_str(&Compact(v).to_string()),
+            _ => out.push_str(number),
+        }
+        rest = after;
+    }
+    out.push_str(rest);
+    out
+}
+
 /// The speeds of a `--speeds` range [rad/s].
 #[derive(Debug, Clone)]
 struct Speeds(Vec<f64>);
@@ -1446,7 +1469,8 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
             // Nothing more to do if stderr is gone too.
-            let _ = writeln!(std::io::stderr(), "rotordyn: {}", failure.message());
+            let message = compact_numbers(failure.message());
+            let _ = writeln!(std::io::stderr(), "rotordyn: {message}");
             ExitCode::from(failure.exit_code())
         }
     }

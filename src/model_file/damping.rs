@@ -4,7 +4,7 @@
 use super::source::{FileError, KeyPath};
 use super::{both, needs};
 use crate::damping::{RayleighBasis, RayleighDamping};
-use crate::error::non_negative;
+use crate::error::{Compact, non_negative};
 use crate::model::{GlobalMatrix, Rotor};
 use serde::{Deserialize, Serialize};
 
@@ -93,7 +93,7 @@ fn supports_at(
     rotor.support_matrices(frequency).map(|_| ()).map_err(|e| {
         FileError::at(
             path.key(key),
-            format!("the supports at {key} = {frequency} rad/s: {e}"),
+            format!("the supports at {key} = {} rad/s: {e}", Compact(frequency)),
         )
     })
 }
@@ -173,7 +173,20 @@ impl RayleighDampingEntry {
                 if solve {
                     RayleighDamping::from_rotor(rotor, frequency, xi1, xi2)
                         .map(|(damping, _)| damping)
-                        .map_err(error)
+                        .map_err(|e| {
+                            let mut file_error = error(e.clone());
+                            // A failure of the modal analysis is about the rotor, not the
+                            // table: say so (the ratios themselves were checked on reading).
+                            if !matches!(e, crate::Error::InvalidParameter { .. }) {
+                                file_error.note(format!(
+                                    "in the undamped modal analysis of the rotor, its supports \
+                                     at {key} = {} rad/s, that gives ω₁, ω₂ for xi1 and xi2: \
+                                     check the rotor's values",
+                                    Compact(frequency)
+                                ));
+                            }
+                            file_error
+                        })
                 } else {
                     RayleighDamping::from_ratios(1.0, xi1, 2.0, xi2).map_err(error)
                 }

@@ -227,9 +227,32 @@ impl FileError {
         Error::ModelFile {
             line,
             column,
-            message: format!("{path}: {}", self.message),
+            message: format!("{path}: {}", compact_numbers(&self.message)),
         }
     }
+}
+
+/// `message` with every number written with more than 20 digits (a huge or tiny `f64` that a
+/// message wrote as Rust's `{}` does: 1e300 with 301 digits) written compactly instead.
+pub(super) fn compact_numbers(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        out.push_str(&rest[..start]);
+        let number = &rest[start..];
+        let len = number
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(number.len());
+        let (number, after) = number.split_at(len);
+        let digits = number.chars().filter(char::is_ascii_digit).count();
+        match number.parse::<f64>() {
+            Ok(v) if digits > 20 => out.push_str(&Compact(v).to_string()),
+            _ => out.push_str(number),
+        }
+        rest = after;
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The first number in `value` (at `path`), in file order, that is not finite, with its path
@@ -271,7 +294,7 @@ pub(super) fn parse_error(text: &str, error: &toml::de::Error) -> Error {
     Error::ModelFile {
         line,
         column,
-        message: format!("{path}: {}", tidy(error.message())),
+        message: format!("{path}: {}", compact_numbers(&tidy(error.message()))),
     }
 }
 
