@@ -308,9 +308,9 @@ fn magnetic_bearing_getters_read_back_what_was_built() {
 }
 
 #[test]
-fn a_bias_current_whose_current_stiffness_underflows_is_refused() {
-    // k_i = μ0 N² A cos α · i0 / g0² underflows to 0 for a subnormal bias current: the bearing
-    // would have no control authority, which must be an error, not a bearing with k_i = 0.
+fn a_bias_current_whose_gains_underflow_is_refused() {
+    // k_x ∝ I_b² and k_i ∝ I_b underflow for a subnormal bias current: a bearing without
+    // control authority or negative stiffness must be an error, not a bearing with k = 0.
     let result = MagneticBearing::new(Actuator::paper_table1(), 1e-320, distinct_controller());
     assert!(result.is_err());
 }
