@@ -10,8 +10,10 @@ use thiserror::Error as ThisError;
 #[derive(Debug, Clone, PartialEq, ThisError)]
 #[non_exhaustive]
 pub enum Error {
-    /// A scalar input is non-finite or outside its admissible range.
-    #[error("invalid {field} = {value}: {reason}")]
+    /// A scalar input is non-finite or outside its admissible range (for a physical parameter,
+    /// its plausible range in [`limits`](crate::limits)). The message writes the value in its
+    /// shorter form, `{}` or `{:e}` (`1e-300`, not three hundred digits).
+    #[error("invalid {field} = {}: {reason}", short(*.value))]
     InvalidParameter {
         /// Which input, e.g. `"shaft section 2: outer_diameter"`.
         field: String,
@@ -69,6 +71,17 @@ pub enum Error {
         node: usize,
         /// Name of the DOF (`"x"`, `"y"`, `"z"`, `"theta_x"`, `"theta_y"`).
         dof: &'static str,
+    },
+    /// Two things that must agree in size do not: a load built for another rotor, a vector of
+    /// the wrong length.
+    #[error("size mismatch in {what}: {found} given, {expected} expected")]
+    SizeMismatch {
+        /// What is counted, e.g. `"harmonic response: DOFs of the unbalance load's rotor"`.
+        what: String,
+        /// The size expected: the model's (or the other operand's).
+        expected: usize,
+        /// The size given.
+        found: usize,
     },
     /// A model without any shaft element.
     #[error("the model has no shaft section")]
@@ -166,6 +179,17 @@ pub enum Error {
     },
 }
 
+/// `value` written by `{}` or by `{:e}`, whichever is shorter (`{}` on a tie): `0.1`, `7850`,
+/// `1e9`, `1e-300`, `2.5e-7`.
+pub(crate) fn short(value: f64) -> String {
+    let (plain, exponent) = (format!("{value}"), format!("{value:e}"));
+    if exponent.len() < plain.len() {
+        exponent
+    } else {
+        plain
+    }
+}
+
 /// The text of [`Error::Io`]: reading unless the message says `write: `.
 fn io_display(path: &str, message: &str) -> String {
     match message.strip_prefix("write: ") {
@@ -203,6 +227,24 @@ pub(crate) fn non_negative(field: impl Into<String>, value: f64) -> Result<f64> 
     }
 }
 
+/// Checks that every number of a result is finite (the crate's contract: a result holds finite
+/// numbers or the call is an error): [`Error::Numerical`] naming `what` and the first offending
+/// entry (its index in `values`) otherwise.
+pub(crate) fn finite_results(
+    what: &'static str,
+    values: impl IntoIterator<Item = f64>,
+) -> Result<()> {
+    match values.into_iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        Some((i, v)) => Err(Error::Numerical {
+            what,
+            reason: format!(
+                "result entry {i} is {v}: the model or its loads are out of floating-point range"
+            ),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// Checks that `value` is finite.
 pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<f64> {
     if value.is_finite() {
@@ -213,5 +255,42 @@ pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<f64> {
             value,
             reason: "must be finite",
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_are_written_in_their_shorter_form() {
+        for (v, text) in [
+            (0.1, "0.1"),
+            (-0.1, "-0.1"),
+            (7850.0, "7850"),
+            (1e9, "1e9"),
+            (1e-300, "1e-300"),
+            (2.5e-7, "2.5e-7"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(short(v), text);
+        }
+        let e = positive("shaft segment 2: length", -0.1).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid shaft segment 2: length = -0.1: must be finite and > 0"
+        );
+    }
+
+    #[test]
+    fn non_finite_results_are_numerical_errors() {
+        assert_eq!(finite_results("x", [1.0, 2.0]), Ok(()));
+        let Err(Error::Numerical { what, reason }) = finite_results("x", [1.0, f64::INFINITY])
+        else {
+            panic!("accepted");
+        };
+        assert_eq!(what, "x");
+        assert!(reason.contains("entry 1 is inf"), "{reason}");
     }
 }

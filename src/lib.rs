@@ -7,6 +7,7 @@ pub mod element;
 pub mod error;
 pub mod integrate;
 mod interp;
+pub mod limits;
 mod linalg;
 pub mod load;
 pub mod material;

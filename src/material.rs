@@ -1,6 +1,7 @@
 //! Elastic materials, with optional temperature tables for the thermal analyses.
 
 use crate::error::{Error, Result, finite, positive};
+use crate::limits::{DENSITY, SHEAR_MODULUS, YOUNGS_MODULUS};
 
 /// How the shear stiffness of a material is given: either is a common input.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -189,13 +190,21 @@ impl Material {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for a non-finite or non-positive density, modulus or shear
-    /// modulus, a Poisson's ratio outside (−1, 0.5), or a non-finite expansion coefficient.
+    /// modulus, a density outside [`limits::DENSITY`](crate::limits::DENSITY), a Young's
+    /// modulus or table modulus outside
+    /// [`limits::YOUNGS_MODULUS`](crate::limits::YOUNGS_MODULUS), a shear modulus (given, or
+    /// derived from Poisson's ratio) outside
+    /// [`limits::SHEAR_MODULUS`](crate::limits::SHEAR_MODULUS), a Poisson's ratio outside
+    /// (−1, 0.5), or a non-finite expansion coefficient.
     pub fn validate(&self, context: &str) -> Result<()> {
-        positive(format!("{context}: density"), self.density)?;
-        positive(format!("{context}: youngs_modulus"), self.youngs_modulus)?;
+        let density = format!("{context}: density");
+        DENSITY.check(&*density, positive(&*density, self.density)?)?;
+        let modulus = format!("{context}: youngs_modulus");
+        YOUNGS_MODULUS.check(&*modulus, positive(&*modulus, self.youngs_modulus)?)?;
         match self.shear {
             ShearProperty::ShearModulus(g) => {
-                positive(format!("{context}: shear_modulus"), g)?;
+                let field = format!("{context}: shear_modulus");
+                SHEAR_MODULUS.check(&*field, positive(&*field, g)?)?;
             }
             ShearProperty::PoissonRatio(_) => {}
         }
@@ -207,6 +216,16 @@ impl Material {
                 reason: "must lie in (-1, 0.5)",
             });
         }
+        if let ShearProperty::PoissonRatio(_) = self.shear
+            && !SHEAR_MODULUS.contains(self.shear_modulus())
+        {
+            // G = E / (2 (1 + ν)) grows without bound as ν → −1.
+            return Err(Error::InvalidParameter {
+                field: format!("{context}: poisson_ratio"),
+                value: nu,
+                reason: DERIVED_SHEAR_MODULUS,
+            });
+        }
         if let Some(alpha) = self.thermal_expansion {
             finite(format!("{context}: thermal_expansion"), alpha)?;
         }
@@ -214,17 +233,22 @@ impl Material {
             .youngs_modulus_table
             .iter()
             .flat_map(|t| t.values())
-            .find(|&&e| e <= 0.0);
+            .find(|&&e| !YOUNGS_MODULUS.contains(e));
         if let Some(&e) = bad_modulus {
             return Err(Error::InvalidParameter {
                 field: format!("{context}: youngs_modulus_table"),
                 value: e,
-                reason: "every modulus must be > 0",
+                reason: YOUNGS_MODULUS.describe(),
             });
         }
         Ok(())
     }
 }
+
+/// The error reason of a Poisson's ratio whose shear modulus leaves
+/// [`limits::SHEAR_MODULUS`](crate::limits::SHEAR_MODULUS) (tested to match it).
+const DERIVED_SHEAR_MODULUS: &str =
+    "gives a shear modulus E / (2 (1 + ν)) outside the plausible range [1e2, 1e16] Pa";
 
 /// `∫_{T_0}^{t} v(τ) dτ` of the piecewise-linear table `v` held constant beyond its ends, from
 /// its first temperature `T_0` (negative below it).
@@ -243,4 +267,19 @@ fn integral(table: &TemperatureTable, t: f64) -> f64 {
         sum += 0.5 * (vs[k - 1] + vs[k]) * (b - a);
     }
     sum + vs[ts.len() - 1] * (t - ts[ts.len() - 1])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_derived_shear_modulus_reason_states_the_modulus_range() {
+        let range = crate::limits::SHEAR_MODULUS;
+        let bounds = format!("[{:e}, {:e}] {}", range.min, range.max, range.unit);
+        assert!(DERIVED_SHEAR_MODULUS.ends_with(&bounds), "{bounds}");
+        let m = Material::new("m", 1.0, 1e14, ShearProperty::PoissonRatio(-1.0 + 1e-12));
+        let e = m.validate("m").unwrap_err();
+        assert!(e.to_string().contains("poisson_ratio"), "{e}");
+    }
 }

@@ -1,6 +1,7 @@
 //! Circular cross-sections: area, second moments and the shear coefficient.
 
 use crate::error::{Error, Result, non_negative, positive};
+use crate::limits::LENGTH;
 use std::f64::consts::PI;
 
 /// A solid or hollow circular cross-section of a shaft.
@@ -32,11 +33,14 @@ impl CircularSection {
     /// Checks the diameters; `context` names the section in error messages.
     ///
     /// # Errors
-    /// A non-finite or non-positive outer diameter, a non-finite or negative inner diameter, or
-    /// an inner diameter not smaller than the outer one.
+    /// A non-finite or non-positive outer diameter, a non-finite or negative inner diameter, a
+    /// diameter outside [`limits::LENGTH`](crate::limits::LENGTH) (a bore may be 0), or an
+    /// inner diameter not smaller than the outer one.
     pub fn validate(&self, context: &str) -> Result<()> {
-        positive(format!("{context}: outer_diameter"), self.outer_diameter)?;
-        non_negative(format!("{context}: inner_diameter"), self.inner_diameter)?;
+        let outer = format!("{context}: outer_diameter");
+        LENGTH.check(&*outer, positive(&*outer, self.outer_diameter)?)?;
+        let inner = format!("{context}: inner_diameter");
+        LENGTH.check_or_zero(&*inner, non_negative(&*inner, self.inner_diameter)?)?;
         if self.inner_diameter >= self.outer_diameter {
             return Err(Error::InnerDiameterTooLarge {
                 field: context.into(),

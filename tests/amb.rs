@@ -9,8 +9,8 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use proptest::prelude::*;
 use rotordyn::support::magnetic::{
-    Actuator, ActuatorBuilder, Axis, Controller, MU_0, MU_0_PAPER_TABLE1, MagneticBearing,
-    StateSpace,
+    Actuator, ActuatorBuilder, Axis, Controller, ControllerBuilder, MU_0, MU_0_PAPER_TABLE1,
+    MagneticBearing, StateSpace,
 };
 use rotordyn::{Error, Support};
 
@@ -1082,10 +1082,22 @@ fn invalid_time_constants_are_rejected_and_zero_is_allowed() {
     check_controller_time("delay_coefficient", |v| {
         Controller::builder().delay_coefficient(v).build()
     });
-    // a·Ts underflowing to 0 from a, Ts > 0, or too small to divide by, is caught as well; 0
-    // from a = 0 or Ts = 0 is no delay.
+    // Values far outside the plausible ranges (limits::TIME_CONSTANT, COEFFICIENT) are caught
+    // at their own field, so that a·Ts can no longer underflow; a product outside
+    // limits::TIME_CONSTANT from a and Ts each in range is caught at the product. 0 from a = 0
+    // or Ts = 0 is no delay.
+    for (a, ts, field) in [
+        (1e-200, 1e-4, "delay_coefficient"),
+        (0.25, 1e-150, "delay_time"),
+    ] {
+        let built = Controller::builder()
+            .delay_coefficient(a)
+            .delay_time(ts)
+            .build();
+        assert_invalid(built, &format!("magnetic bearing: {field}"));
+    }
     let product = "magnetic bearing: delay_coefficient * delay_time";
-    for (a, ts) in [(1e-200, 1e-200), (1e-160, 1e-150)] {
+    for (a, ts) in [(1e-6, 1e-12), (1e6, 1e3)] {
         let built = Controller::builder()
             .delay_coefficient(a)
             .delay_time(ts)
@@ -1115,13 +1127,27 @@ fn invalid_gains_are_rejected() {
     check_controller_non_negative("kp", |v| Controller::builder().kp(v).build());
     check_controller_non_negative("kic", |v| Controller::builder().kic(v).build());
     check_controller_non_negative("kd", |v| Controller::builder().kd(v).build());
+    // Beyond limits::GAIN at its own field (so that P1·P2·P3 can no longer overflow).
     assert_invalid(
         Controller::builder()
             .sensor_gain(1e200)
             .controller_gain(1e200)
             .build(),
-        "magnetic bearing: sensor_gain * amplifier_gain * controller_gain",
+        "magnetic bearing: sensor_gain",
     );
+    for (name, set) in [
+        (
+            "kp",
+            ControllerBuilder::kp as fn(ControllerBuilder, f64) -> ControllerBuilder,
+        ),
+        ("kic", ControllerBuilder::kic),
+        ("kd", ControllerBuilder::kd),
+    ] {
+        assert_invalid(
+            set(Controller::builder(), 1e13).build(),
+            &format!("magnetic bearing: {name}"),
+        );
+    }
 }
 
 #[test]

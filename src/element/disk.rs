@@ -2,6 +2,7 @@
 
 use super::NodeMatrix;
 use crate::error::{Result, non_negative, positive};
+use crate::limits::{INERTIA, MASS};
 use std::f64::consts::PI;
 
 /// A rigid disk whose centre of mass lies on the shaft axis (Eq. 9).
@@ -46,14 +47,19 @@ impl Disk {
     /// Checks the properties; `context` names the disk in error messages.
     ///
     /// # Errors
-    /// A non-finite or non-positive mass, or non-finite or negative inertias.
+    /// A non-finite or non-positive mass, non-finite or negative inertias, a mass outside
+    /// [`limits::MASS`](crate::limits::MASS) or a non-zero inertia outside
+    /// [`limits::INERTIA`](crate::limits::INERTIA).
     pub fn validate(&self, context: &str) -> Result<()> {
-        positive(format!("{context}: mass"), self.mass)?;
-        non_negative(
-            format!("{context}: diametral_inertia"),
-            self.diametral_inertia,
-        )?;
-        non_negative(format!("{context}: polar_inertia"), self.polar_inertia)?;
+        let mass = format!("{context}: mass");
+        MASS.check(&*mass, positive(&*mass, self.mass)?)?;
+        for (name, value) in [
+            ("diametral_inertia", self.diametral_inertia),
+            ("polar_inertia", self.polar_inertia),
+        ] {
+            let field = format!("{context}: {name}");
+            INERTIA.check_or_zero(&*field, non_negative(&*field, value)?)?;
+        }
         Ok(())
     }
 
@@ -93,9 +99,11 @@ impl PointMass {
     /// Checks the mass; `context` names it in error messages.
     ///
     /// # Errors
-    /// A non-finite or non-positive mass.
+    /// A non-finite or non-positive mass, or one outside
+    /// [`limits::MASS`](crate::limits::MASS).
     pub fn validate(&self, context: &str) -> Result<()> {
-        positive(format!("{context}: mass"), self.mass).map(|_| ())
+        let mass = format!("{context}: mass");
+        MASS.check(&*mass, positive(&*mass, self.mass)?).map(|_| ())
     }
 
     /// Mass matrix diag(m, m, m, 0, 0).

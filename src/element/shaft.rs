@@ -13,6 +13,7 @@
 
 use super::{ElementMatrix, ElementVector};
 use crate::error::{Result, positive};
+use crate::limits::{COEFFICIENT, ELEMENT_LENGTH};
 use crate::material::Material;
 use crate::section::CircularSection;
 use nalgebra::SMatrix;
@@ -140,14 +141,17 @@ impl ShaftElement {
     /// E1).
     ///
     /// # Errors
-    /// If the length is not finite and positive, or the section or material is invalid.
+    /// If the length is not finite and positive or outside
+    /// [`limits::ELEMENT_LENGTH`](crate::limits::ELEMENT_LENGTH), or the section or material
+    /// is invalid.
     pub fn new(
         length: f64,
         section: CircularSection,
         material: &Material,
         effects: impl Into<ElementEffects>,
     ) -> Result<Self> {
-        positive("shaft element: length", length)?;
+        let field = "shaft element: length";
+        ELEMENT_LENGTH.check(field, positive(field, length)?)?;
         section.validate("shaft element")?;
         material.validate("shaft element material")?;
         Ok(Self {
@@ -166,9 +170,10 @@ impl ShaftElement {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) for a `kappa` that is not
-    /// finite and > 0.
+    /// finite and > 0, or outside [`limits::COEFFICIENT`](crate::limits::COEFFICIENT).
     pub fn with_shear_coefficient(mut self, kappa: f64) -> Result<Self> {
-        self.shear_coefficient = positive("shaft element: shear_coefficient", kappa)?;
+        let field = "shaft element: shear_coefficient";
+        self.shear_coefficient = COEFFICIENT.check(field, positive(field, kappa)?)?;
         Ok(self)
     }
 

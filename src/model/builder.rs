@@ -5,6 +5,7 @@ use super::dof::Dof;
 use super::rotor::{Attached, Rotor, SupportAt};
 use crate::element::{BeamTheory, Disk, ElementEffects, PointMass, ShaftElement};
 use crate::error::{Error, Result, finite, positive};
+use crate::limits::{COEFFICIENT, LENGTH, MAX_ELEMENTS};
 use crate::material::Material;
 use crate::section::CircularSection;
 use crate::support::Support;
@@ -257,18 +258,35 @@ impl RotorBuilder {
 
     /// Validates the inputs and builds the model.
     ///
+    /// Every physical parameter must lie in its plausible range of [`crate::limits`], and the
+    /// shaft may have at most [`MAX_ELEMENTS`] elements in all segments; the memory the model
+    /// takes is reserved before anything is built, so that a too large model is an error, not
+    /// an abort.
+    ///
     /// # Errors
     /// [`Error::EmptyModel`] without shaft segments; [`Error::InvalidParameter`] for a
-    /// non-finite or non-positive length, diameter, mass, modulus or shear coefficient, or
-    /// zero elements in a segment; [`Error::InnerDiameterTooLarge`]; [`Error::NodeOutOfRange`];
+    /// non-finite or non-positive length, diameter, mass, modulus or shear coefficient, one
+    /// outside its range in [`crate::limits`], zero elements in a segment, or more than
+    /// [`MAX_ELEMENTS`] in all; [`Error::Numerical`] if the model's storage cannot be
+    /// allocated; [`Error::InnerDiameterTooLarge`]; [`Error::NodeOutOfRange`];
     /// [`Error::NotANode`]; [`Error::DuplicateConstraint`].
     pub fn build(self) -> Result<Rotor> {
         if self.segments.is_empty() {
             return Err(Error::EmptyModel);
         }
-        let mut node_positions = vec![0.0];
-        let mut elements = Vec::new();
-        let mut element_segment = Vec::new();
+        let mut total = 0usize;
+        for (s, seg) in self.segments.iter().enumerate() {
+            total = total.saturating_add(seg.elements);
+            if total > MAX_ELEMENTS {
+                return Err(Error::InvalidParameter {
+                    field: format!("shaft segment {s}: elements"),
+                    value: seg.elements as f64,
+                    reason: TOO_MANY_ELEMENTS,
+                });
+            }
+        }
+        let (mut node_positions, mut elements, mut element_segment) = reserve(total)?;
+        node_positions.push(0.0);
         for (s, seg) in self.segments.iter().enumerate() {
             let context = format!("shaft segment {s}");
             if seg.elements == 0 {
@@ -278,11 +296,13 @@ impl RotorBuilder {
                     reason: "must be at least 1",
                 });
             }
-            positive(format!("{context}: length"), seg.length)?;
+            let length = format!("{context}: length");
+            LENGTH.check(&*length, positive(&*length, seg.length)?)?;
             seg.section.validate(&context)?;
             seg.material.validate(&format!("{context}: material"))?;
             if let Some(kappa) = seg.shear_coefficient {
-                positive(format!("{context}: shear_coefficient"), kappa)?;
+                let field = format!("{context}: shear_coefficient");
+                COEFFICIENT.check(&*field, positive(&*field, kappa)?)?;
             }
             let length = seg.length / seg.elements as f64;
             let start = node_positions[node_positions.len() - 1];
@@ -340,6 +360,29 @@ impl RotorBuilder {
             gravity: self.gravity,
         })
     }
+}
+
+/// The reason of [`Error::InvalidParameter`] for a shaft of more than [`MAX_ELEMENTS`] elements
+/// (tested to name it).
+const TOO_MANY_ELEMENTS: &str =
+    "makes more than 100000 shaft elements in all segments (limits::MAX_ELEMENTS)";
+
+/// The node positions, elements and element segments of a shaft of `elements` elements,
+/// empty with their room reserved: [`Error::Numerical`] if that memory cannot be had.
+fn reserve(elements: usize) -> Result<(Vec<f64>, Vec<ShaftElement>, Vec<usize>)> {
+    let bytes = (elements as f64 + 1.0)
+        * (std::mem::size_of::<f64>()
+            + std::mem::size_of::<ShaftElement>()
+            + std::mem::size_of::<usize>()) as f64;
+    let too_large = |_| Error::Numerical {
+        what: "rotor builder",
+        reason: format!("cannot allocate {bytes:.3e} bytes for {elements} shaft elements"),
+    };
+    let (mut nodes, mut shaft, mut segments) = (Vec::new(), Vec::new(), Vec::new());
+    nodes.try_reserve_exact(elements + 1).map_err(too_large)?;
+    shaft.try_reserve_exact(elements).map_err(too_large)?;
+    segments.try_reserve_exact(elements).map_err(too_large)?;
+    Ok((nodes, shaft, segments))
 }
 
 /// Resolves [`Location`]s against the node positions.

@@ -408,8 +408,9 @@ impl ModelFile {
     }
 }
 
-/// The most shaft elements a model file may ask for, in all its `[[shaft]]` entries.
-pub const MAX_ELEMENTS: usize = 100_000;
+/// The most shaft elements a model file may ask for, in all its `[[shaft]]` entries: the
+/// builder's cap, [`limits::MAX_ELEMENTS`](crate::limits::MAX_ELEMENTS).
+pub use crate::limits::MAX_ELEMENTS;
 
 /// The entry that makes the builder fail with `error`: the first entry, in file order, that
 /// makes a build of the entries up to it fail, with that build's error.

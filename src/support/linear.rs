@@ -1,7 +1,8 @@
 //! Linear bearings: constant or frequency-tabulated 2×2 stiffness and damping.
 
 use super::{Support, SupportCoefficients};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, finite};
+use crate::limits::{BEARING_DAMPING, BEARING_STIFFNESS, Range};
 
 /// Support coefficients tabulated against frequency, interpolated linearly.
 ///
@@ -14,11 +15,13 @@ pub struct CoefficientTable {
 
 impl CoefficientTable {
     /// A table from strictly increasing, finite, non-negative `frequencies` \[rad/s\] and one
-    /// set of finite coefficients per frequency.
+    /// set of finite coefficients per frequency, each 0 or of a magnitude within
+    /// [`limits::BEARING_STIFFNESS`](crate::limits::BEARING_STIFFNESS) (stiffness) and
+    /// [`limits::BEARING_DAMPING`](crate::limits::BEARING_DAMPING) (damping).
     ///
     /// # Errors
     /// [`Error::InvalidTable`] if the table is empty, the lengths differ, the frequencies are
-    /// not strictly increasing, or any value is not finite.
+    /// not strictly increasing, or any value is not finite or outside its range.
     pub fn new(frequencies: Vec<f64>, coefficients: Vec<SupportCoefficients>) -> Result<Self> {
         let bad = |reason: String| Error::InvalidTable {
             field: "bearing coefficients".into(),
@@ -42,6 +45,17 @@ impl CoefficientTable {
         }
         if let Some(i) = coefficients.iter().position(|c| !c.is_finite()) {
             return Err(bad(format!("coefficients at entry {i} are not finite")));
+        }
+        for (i, c) in coefficients.iter().enumerate() {
+            let sets = [
+                ("k", &c.stiffness, BEARING_STIFFNESS),
+                ("c", &c.damping, BEARING_DAMPING),
+            ];
+            for (name, values, range) in sets {
+                if let Some(reason) = out_of_range(name, values, range) {
+                    return Err(bad(format!("entry {i}: {reason}")));
+                }
+            }
         }
         Ok(Self {
             frequencies,
@@ -83,17 +97,22 @@ impl LinearBearing {
     /// Isotropic bearing: k_xx = k_yy = `stiffness` \[N/m\], c_xx = c_yy = `damping` \[N·s/m\].
     ///
     /// # Errors
-    /// If either value is not finite or negative.
+    /// [`Error::InvalidParameter`] if either value is not finite, negative, or not 0 and
+    /// outside [`limits::BEARING_STIFFNESS`](crate::limits::BEARING_STIFFNESS) or
+    /// [`limits::BEARING_DAMPING`](crate::limits::BEARING_DAMPING).
     pub fn isotropic(stiffness: f64, damping: f64) -> Result<Self> {
-        crate::error::non_negative("bearing stiffness", stiffness)?;
-        crate::error::non_negative("bearing damping", damping)?;
+        let k = crate::error::non_negative("bearing stiffness", stiffness)?;
+        BEARING_STIFFNESS.check_or_zero("bearing stiffness", k)?;
+        let c = crate::error::non_negative("bearing damping", damping)?;
+        BEARING_DAMPING.check_or_zero("bearing damping", c)?;
         Self::constant(SupportCoefficients::isotropic(stiffness, damping))
     }
 
     /// Constant, possibly anisotropic and cross-coupled coefficients.
     ///
     /// # Errors
-    /// If any coefficient is not finite.
+    /// As [`CoefficientTable::new`]: a coefficient that is not finite, or not 0 and of a
+    /// magnitude outside its range.
     pub fn constant(coefficients: SupportCoefficients) -> Result<Self> {
         Ok(Self {
             table: CoefficientTable::new(vec![0.0], vec![coefficients])?,
@@ -120,4 +139,18 @@ impl Support for LinearBearing {
     fn is_frequency_dependent(&self) -> bool {
         self.table.frequencies.len() > 1
     }
+}
+
+/// Why a 2×2 coefficient block `values` (named `name`, e.g. `"k"`) is outside `range`: the
+/// first entry that is neither 0 nor of a magnitude within it.
+fn out_of_range(name: &str, values: &[[f64; 2]; 2], range: Range) -> Option<String> {
+    const AXES: [&str; 2] = ["x", "y"];
+    for (i, row) in values.iter().enumerate() {
+        for (j, &v) in row.iter().enumerate() {
+            if let Err(e) = range.check_magnitude(format!("{name}{}{}", AXES[i], AXES[j]), v) {
+                return Some(e.to_string());
+            }
+        }
+    }
+    None
 }

@@ -1,6 +1,7 @@
 //! The electromagnetic actuator of a radial AMB and its linearization (Eq. 10).
 
 use crate::error::{Error, Result, positive};
+use crate::limits::{AIR_GAP, CURRENT, PERMEABILITY, POLE_AREA, Range, TURNS};
 
 /// Permeability of free space μ0 = 4π·10⁻⁷ \[H/m\], the default of [`ActuatorBuilder`]
 /// (errata E8).
@@ -104,8 +105,8 @@ impl Actuator {
     /// off centre.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] (`"magnetic bearing: bias_current"`) unless I_b is finite and
-    /// > 0.
+    /// [`Error::InvalidParameter`] (`"magnetic bearing: bias_current"`) unless I_b is finite,
+    /// > 0 and within [`limits::CURRENT`](crate::limits::CURRENT).
     pub fn displacement_stiffness(&self, bias_current: f64) -> Result<f64> {
         let ib = bias(bias_current)?;
         Ok(-self.force_constant() * ib * ib / self.air_gap.powi(3))
@@ -115,17 +116,19 @@ impl Actuator {
     /// k_i = μ0 A_b N² I_b cos α / δ0² \[N/A\], at bias current `bias_current` I_b \[A\].
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] (`"magnetic bearing: bias_current"`) unless I_b is finite and
-    /// > 0.
+    /// [`Error::InvalidParameter`] (`"magnetic bearing: bias_current"`) unless I_b is finite,
+    /// > 0 and within [`limits::CURRENT`](crate::limits::CURRENT).
     pub fn current_stiffness(&self, bias_current: f64) -> Result<f64> {
         let ib = bias(bias_current)?;
         Ok(self.force_constant() * ib / self.air_gap.powi(2))
     }
 }
 
-/// Validates a bias current I_b \[A\].
+/// Validates a bias current I_b \[A\]: finite, > 0 and within
+/// [`limits::CURRENT`](crate::limits::CURRENT).
 pub(super) fn bias(bias_current: f64) -> Result<f64> {
-    positive("magnetic bearing: bias_current", bias_current)
+    let field = "magnetic bearing: bias_current";
+    CURRENT.check(field, positive(field, bias_current)?)
 }
 
 /// Builder of an [`Actuator`]; every setter takes SI units. `pole_area`, `turns` and `air_gap`
@@ -193,8 +196,11 @@ impl ActuatorBuilder {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] with field `"magnetic bearing: <setter name>"` if
-    /// `permeability`, `pole_area`, `turns` or `air_gap` is not set, not finite or not > 0, or if
-    /// `half_pole_angle` is not finite or outside \[0, π/2).
+    /// `permeability`, `pole_area`, `turns` or `air_gap` is not set, not finite, not > 0 or
+    /// outside its range ([`limits::PERMEABILITY`](crate::limits::PERMEABILITY),
+    /// [`POLE_AREA`](crate::limits::POLE_AREA), [`TURNS`](crate::limits::TURNS),
+    /// [`AIR_GAP`](crate::limits::AIR_GAP)), or if `half_pole_angle` is not finite or outside
+    /// \[0, π/2).
     pub fn build(self) -> Result<Actuator> {
         let alpha = self.half_pole_angle;
         if !(alpha.is_finite() && (0.0..std::f64::consts::FRAC_PI_2).contains(&alpha)) {
@@ -204,20 +210,21 @@ impl ActuatorBuilder {
                 reason: "must be finite, >= 0 and < π/2 rad (90°)",
             });
         }
+        let mu = "magnetic bearing: permeability";
         Ok(Actuator {
-            permeability: positive("magnetic bearing: permeability", self.permeability)?,
-            pole_area: required("magnetic bearing: pole_area", self.pole_area)?,
-            turns: required("magnetic bearing: turns", self.turns)?,
+            permeability: PERMEABILITY.check(mu, positive(mu, self.permeability)?)?,
+            pole_area: required("magnetic bearing: pole_area", self.pole_area, POLE_AREA)?,
+            turns: required("magnetic bearing: turns", self.turns, TURNS)?,
             half_pole_angle: alpha,
-            air_gap: required("magnetic bearing: air_gap", self.air_gap)?,
+            air_gap: required("magnetic bearing: air_gap", self.air_gap, AIR_GAP)?,
         })
     }
 }
 
-/// A required, strictly positive builder input.
-fn required(field: &str, value: Option<f64>) -> Result<f64> {
+/// A required, strictly positive builder input within `range`.
+fn required(field: &str, value: Option<f64>, range: Range) -> Result<f64> {
     match value {
-        Some(v) => positive(field, v),
+        Some(v) => range.check(field, positive(field, v)?),
         None => Err(Error::InvalidParameter {
             field: field.into(),
             value: f64::NAN,

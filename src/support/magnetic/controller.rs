@@ -4,6 +4,7 @@
 
 use super::state_space::StateSpace;
 use crate::error::{Error, Result, non_negative, positive};
+use crate::limits::{COEFFICIENT, GAIN, TIME_CONSTANT};
 use nalgebra::{DMatrix, DVector, RowDVector};
 use num_complex::Complex64;
 
@@ -492,23 +493,36 @@ impl ControllerBuilder {
     /// T0, Ts or the coefficient a is not finite and ≥ 0 or so small (subnormal) that its
     /// reciprocal overflows, or if the overall gain P1·P2·P3 underflows to 0 or overflows, or
     /// the Padé time constant a·Ts (field `"delay_coefficient * delay_time"`) overflows,
-    /// underflows to 0 from a, Ts > 0, or is subnormal.
+    /// underflows to 0 from a, Ts > 0, or is subnormal; or if a value is outside its plausible
+    /// range: the gains P1, P2, P3 and (when not 0) kp, kic, kd within
+    /// [`limits::GAIN`](crate::limits::GAIN), the time constants b, T0, Ts and a·Ts (when not 0)
+    /// within [`limits::TIME_CONSTANT`](crate::limits::TIME_CONSTANT), a (when not 0) within
+    /// [`limits::COEFFICIENT`](crate::limits::COEFFICIENT).
     pub fn build(self) -> Result<Controller> {
         const F: &str = "magnetic bearing: ";
         let f = |name: &str| format!("{F}{name}");
-        positive(f("sensor_gain"), self.sensor_gain)?;
-        positive(f("amplifier_gain"), self.amplifier_gain)?;
-        time_constant(f("amplifier_time_constant"), self.amplifier_time_constant)?;
-        positive(f("controller_gain"), self.controller_gain)?;
-        non_negative(f("kp"), self.kp)?;
-        non_negative(f("kic"), self.kic)?;
-        non_negative(f("kd"), self.kd)?;
-        time_constant(
-            f("derivative_filter_time_constant"),
+        let gain = |name: &str, value: f64| GAIN.check(f(name), positive(f(name), value)?);
+        let optional_gain =
+            |name: &str, value: f64| GAIN.check_or_zero(f(name), non_negative(f(name), value)?);
+        let time = |name: &str, value: f64| {
+            TIME_CONSTANT.check_or_zero(f(name), time_constant(f(name), value)?)
+        };
+        gain("sensor_gain", self.sensor_gain)?;
+        gain("amplifier_gain", self.amplifier_gain)?;
+        time("amplifier_time_constant", self.amplifier_time_constant)?;
+        gain("controller_gain", self.controller_gain)?;
+        optional_gain("kp", self.kp)?;
+        optional_gain("kic", self.kic)?;
+        optional_gain("kd", self.kd)?;
+        time(
+            "derivative_filter_time_constant",
             self.derivative_filter_time_constant,
         )?;
-        time_constant(f("delay_time"), self.delay_time)?;
-        time_constant(f("delay_coefficient"), self.delay_coefficient)?;
+        time("delay_time", self.delay_time)?;
+        COEFFICIENT.check_or_zero(
+            f("delay_coefficient"),
+            time_constant(f("delay_coefficient"), self.delay_coefficient)?,
+        )?;
         positive(
             f("sensor_gain * amplifier_gain * controller_gain"),
             self.sensor_gain * self.amplifier_gain * self.controller_gain,
@@ -522,7 +536,7 @@ impl ControllerBuilder {
                 reason: "underflows to 0 although a and Ts are > 0",
             });
         }
-        time_constant(field, tau)?;
+        TIME_CONSTANT.check_or_zero(&*field, time_constant(field.clone(), tau)?)?;
         Ok(Controller { p: self })
     }
 }
