@@ -59,7 +59,17 @@ impl TemperatureTable {
     }
 
     /// The value at `temperature` \[°C\], linear between entries, constant beyond the ends.
-    pub fn at(&self, temperature: f64) -> f64 {
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] (`"temperature table: temperature"`) for a non-finite
+    /// temperature.
+    pub fn at(&self, temperature: f64) -> Result<f64> {
+        let t = finite("temperature table: temperature", temperature)?;
+        Ok(self.value_at(t))
+    }
+
+    /// [`TemperatureTable::at`] of a finite `temperature`.
+    fn value_at(&self, temperature: f64) -> f64 {
         let (i, j, t) = crate::interp::locate(&self.temperatures, temperature);
         self.values[i] + t * (self.values[j] - self.values[i])
     }
@@ -141,10 +151,15 @@ impl Material {
 
     /// Young's modulus E(T) \[Pa\] at `temperature` \[°C\]: the table if given, else the
     /// constant [`Material::youngs_modulus`].
-    pub fn youngs_modulus_at(&self, temperature: f64) -> f64 {
-        self.youngs_modulus_table
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a non-finite temperature (with or without a table).
+    pub fn youngs_modulus_at(&self, temperature: f64) -> Result<f64> {
+        let t = finite(format!("material {}: temperature", self.name), temperature)?;
+        Ok(self
+            .youngs_modulus_table
             .as_ref()
-            .map_or(self.youngs_modulus, |t| t.at(temperature))
+            .map_or(self.youngs_modulus, |table| table.value_at(t)))
     }
 
     /// The free thermal strain from `reference` to `temperature` \[°C\],
@@ -261,7 +276,7 @@ fn integral(table: &TemperatureTable, t: f64) -> f64 {
     for k in 1..ts.len() {
         let (a, b) = (ts[k - 1], ts[k]);
         if t <= b {
-            let vt = table.at(t);
+            let vt = table.value_at(t);
             return sum + 0.5 * (vs[k - 1] + vt) * (t - a);
         }
         sum += 0.5 * (vs[k - 1] + vs[k]) * (b - a);

@@ -230,9 +230,9 @@ fn tabulated_bearing_interpolates_and_holds() {
 #[test]
 fn temperature_tables_interpolate() {
     let t = TemperatureTable::new(vec![20.0, 220.0, 520.0], vec![200e9, 190e9, 160e9]).unwrap();
-    assert_eq!(t.at(120.0), 195e9);
-    assert_eq!(t.at(-50.0), 200e9);
-    assert_eq!(t.at(900.0), 160e9);
+    assert_eq!(t.at(120.0).unwrap(), 195e9);
+    assert_eq!(t.at(-50.0).unwrap(), 200e9);
+    assert_eq!(t.at(900.0).unwrap(), 160e9);
     assert!(TemperatureTable::new(vec![20.0, 10.0], vec![1.0, 2.0]).is_err());
     let bad =
         steel().with_youngs_modulus_table(TemperatureTable::new(vec![0.0], vec![-1.0]).unwrap());

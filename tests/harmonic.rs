@@ -71,7 +71,7 @@ fn magnetic_bearings_enter_with_their_exact_impedance() {
             a[(i, i)] += z;
         }
     }
-    let f = free.restrict_vector(&load.amplitudes(rotor.n_dofs(), speed));
+    let f = free.restrict_vector(&load.amplitudes(rotor.n_dofs(), speed).unwrap());
     let x = a.lu().solve(&nalgebra::DVector::from_vec(f)).unwrap();
     let largest = x.iter().map(|v| v.norm()).fold(0.0, f64::max);
     for (l, &g) in free.global_indices().iter().enumerate() {
@@ -153,7 +153,7 @@ fn paper_rotor_sweep_matches_a_dense_solve() {
         .unbalance_sweep(&load, &speeds)
         .unwrap();
     for (q, &w) in sweep.iter().zip(&speeds) {
-        let f = load.amplitudes(rotor.n_dofs(), w);
+        let f = load.amplitudes(rotor.n_dofs(), w).unwrap();
         assert_close(q, &dense_response(&rotor, w, &f), 1e-9);
     }
 }
@@ -167,7 +167,7 @@ fn a_far_sensor_takes_the_sparse_lu_and_matches_a_dense_solve() {
     let mut h = HarmonicResponse::new(&rotor).unwrap();
     for w in [100.0, 700.0, 2000.0] {
         let q = h.unbalance(&load, w).unwrap();
-        let f = load.amplitudes(rotor.n_dofs(), w);
+        let f = load.amplitudes(rotor.n_dofs(), w).unwrap();
         assert_close(&q, &dense_response(&rotor, w, &f), 1e-9);
     }
 }

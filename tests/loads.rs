@@ -58,7 +58,10 @@ fn uniform_gradient_bows_toward_the_hot_side_without_support_reactions() {
                 .build()
                 .unwrap();
             let m = vec![ThermalMoment::from_curvature(ei(), 0.0, kappa); n];
-            let f = ThermalLoad::at_nodes(&rotor, m).unwrap().vector(&rotor);
+            let f = ThermalLoad::at_nodes(&rotor, m)
+                .unwrap()
+                .vector(&rotor)
+                .unwrap();
             let sol = solve(&rotor, &f);
             assert_rel(
                 sol.displacements[midspan(&rotor)][1],
@@ -84,7 +87,10 @@ fn cantilever_takes_the_free_thermal_curvature() {
         let m = vec![ThermalMoment::from_curvature(ei(), kappa, kappa); rotor.n_nodes()];
         let sol = solve(
             &rotor,
-            &ThermalLoad::at_nodes(&rotor, m).unwrap().vector(&rotor),
+            &ThermalLoad::at_nodes(&rotor, m)
+                .unwrap()
+                .vector(&rotor)
+                .unwrap(),
         );
         let u = sol.displacements[tip];
         assert_rel(u[1], -kappa * L * L / 2.0, 1e-9); // y'' = −κ
@@ -116,7 +122,10 @@ fn linearly_varying_moment_on_a_simply_supported_shaft() {
             .collect();
         let sol = solve(
             &rotor,
-            &ThermalLoad::at_nodes(&rotor, m).unwrap().vector(&rotor),
+            &ThermalLoad::at_nodes(&rotor, m)
+                .unwrap()
+                .vector(&rotor)
+                .unwrap(),
         );
         assert_rel(
             sol.displacements[midspan(&rotor)][1],
@@ -149,7 +158,8 @@ fn printed_eq16_reproduces_its_formula_and_leaves_a_net_moment() {
     let paper = ThermalLoad::at_nodes(&rotor, m.clone())
         .unwrap()
         .model(ThermalLoadModel::PaperEq16)
-        .vector(&rotor);
+        .vector(&rotor)
+        .unwrap();
     assert_eq!(paper[3], 0.0);
     for n in 1..6 {
         assert_eq!(paper[Dof::ThetaX.global(n)], m[n - 1].m_x - m[n].m_x);
@@ -157,7 +167,10 @@ fn printed_eq16_reproduces_its_formula_and_leaves_a_net_moment() {
     }
     let (_, net_paper) = net_y(&rotor, &paper);
     assert_rel(net_paper, m[0].m_x - m[5].m_x, 1e-12);
-    let consistent = ThermalLoad::at_nodes(&rotor, m).unwrap().vector(&rotor);
+    let consistent = ThermalLoad::at_nodes(&rotor, m)
+        .unwrap()
+        .vector(&rotor)
+        .unwrap();
     let (force, moment) = net_y(&rotor, &consistent);
     assert!(
         force.abs() < 1e-9 && moment.abs() < 1e-9,
@@ -172,12 +185,12 @@ fn rotor_fixed_bow_turns_with_the_shaft() {
     let fixed = ThermalLoad::at_nodes(&rotor, m)
         .unwrap()
         .frame(ThermalFrame::RotorFixed);
-    let (stat, harm) = fixed.static_and_harmonic(&rotor);
+    let (stat, harm) = fixed.static_and_harmonic(&rotor).unwrap();
     assert!(stat.iter().all(|v| *v == 0.0));
     let speed = 300.0;
     // At t = 0 the load is the stator-fixed one of the same moments.
     let f0: Vec<f64> = harm.iter().map(|h| h.re).collect();
-    let reference = fixed.vector(&rotor);
+    let reference = fixed.vector(&rotor).unwrap();
     for (a, b) in f0.iter().zip(&reference) {
         assert!((a - b).abs() < 1e-12 * (1.0 + b.abs()));
     }
@@ -193,7 +206,8 @@ fn rotor_fixed_bow_turns_with_the_shaft() {
         ],
     )
     .unwrap()
-    .vector(&rotor);
+    .vector(&rotor)
+    .unwrap();
     let t = std::f64::consts::FRAC_PI_2 / speed;
     for (i, h) in harm.iter().enumerate() {
         let v = (h * num_complex::Complex64::from_polar(1.0, speed * t)).re;
@@ -208,11 +222,11 @@ fn unbalance_forces_follow_eq13() {
     let load = UnbalanceLoad::new(&rotor, vec![u]).unwrap();
     let (speed, t) = (838.0, 1.234e-3);
     let mut f = vec![0.0; rotor.n_dofs()];
-    load.add_at(speed, t, &mut f);
+    load.add_at(speed, t, &mut f).unwrap();
     let a = 4.8 * 5e-5 * speed * speed;
     assert_rel(f[Dof::X.global(2)], a * (speed * t + 0.3).cos(), 1e-14);
     assert_rel(f[Dof::Y.global(2)], a * (speed * t + 0.3).sin(), 1e-14);
-    let amp = load.amplitudes(rotor.n_dofs(), speed);
+    let amp = load.amplitudes(rotor.n_dofs(), speed).unwrap();
     let e = num_complex::Complex64::from_polar(1.0, speed * t);
     for (fi, ai) in f.iter().zip(&amp) {
         assert!((fi - (ai * e).re).abs() < 1e-9);

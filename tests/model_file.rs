@@ -258,12 +258,22 @@ fn overhung_rotor_uses_every_section() {
     let steel = &rotor.segments()[1].material;
     assert_eq!(steel.thermal_expansion, Some(1.2e-5));
     assert_rel(
-        steel.youngs_modulus_table.as_ref().unwrap().at(110.0),
+        steel
+            .youngs_modulus_table
+            .as_ref()
+            .unwrap()
+            .at(110.0)
+            .unwrap(),
         193e9,
         1e-12,
     );
     assert_rel(
-        steel.thermal_expansion_table.as_ref().unwrap().at(300.0),
+        steel
+            .thermal_expansion_table
+            .as_ref()
+            .unwrap()
+            .at(300.0)
+            .unwrap(),
         1.35e-5,
         1e-12,
     );

@@ -69,7 +69,7 @@ fn temperature_dependent_modulus_and_expansion_are_interpolated() {
     let m = Material::paper_steel()
         .with_youngs_modulus_table(e_table)
         .with_thermal_expansion_table(a_table);
-    assert_eq!(m.youngs_modulus_at(250.0), 175e9);
+    assert_eq!(m.youngs_modulus_at(250.0).unwrap(), 175e9);
     // ∫_0^100 (1e-5 + 1e-7 τ) dτ = 1.5e-3; beyond the table α is held at 2e-5.
     assert!((m.thermal_strain(100.0, 0.0).unwrap() - 1.5e-3).abs() < 1e-15);
     assert!((m.thermal_strain(150.0, 0.0).unwrap() - 2.5e-3).abs() < 1e-15);
@@ -143,7 +143,7 @@ fn a_hot_plus_y_side_bows_a_stepped_shaft_toward_plus_y_by_kappa_l_squared_over_
     );
     let solution = Statics::new(&rotor)
         .gravity(false)
-        .load_vector_term(load.vector(&rotor))
+        .load_vector_term(load.vector(&rotor).unwrap())
         .solve()
         .unwrap();
     let kappa = alpha * g;
@@ -182,8 +182,8 @@ fn fitted_points_recover_a_linear_field_and_name_thin_stations() {
     }
     let field = SectionField::fit_points(&points, &stations, 0.005).unwrap();
     for &z in &stations {
-        assert!((field.mean_at(z) - (100.0 + 3.0 * z)).abs() < 1e-9);
-        let g = field.gradient_at(z);
+        assert!((field.mean_at(z).unwrap() - (100.0 + 3.0 * z)).abs() < 1e-9);
+        let g = field.gradient_at(z).unwrap();
         assert!(
             (g[0] - 400.0).abs() < 1e-7 && (g[1] + 250.0).abs() < 1e-7,
             "{g:?}"
@@ -294,7 +294,7 @@ fn csv_files_are_read_with_located_errors() {
 fn the_paper_amb_field_bows_the_rotor_toward_the_hot_coils_at_standstill_only() {
     use rotordyn::thermal::Frame;
     let steel = paper::thermal_steel();
-    assert_eq!(steel.youngs_modulus_at(20.0), 200e9);
+    assert_eq!(steel.youngs_modulus_at(20.0).unwrap(), 200e9);
     assert!(
         (steel.thermal_strain(100.0, 20.0).unwrap() - 0.5 * (11.7 + 12.2) * 80e-6).abs() < 1e-15
     );

@@ -305,7 +305,8 @@ fn thermal_bows_in_both_frames() {
     let rotating = run(bow.clone().frame(ThermalFrame::RotorFixed));
     let (_, amplitude) = bow
         .frame(ThermalFrame::RotorFixed)
-        .static_and_harmonic(&rotor);
+        .static_and_harmonic(&rotor)
+        .unwrap();
     let q = HarmonicResponse::new(&rotor)
         .unwrap()
         .damping(&c)

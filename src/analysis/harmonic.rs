@@ -227,9 +227,11 @@ impl<'a> HarmonicResponse<'a> {
     /// The steady response to an unbalance at spin `speed` \[rad/s\].
     ///
     /// # Errors
-    /// As [`HarmonicResponse::solve`].
+    /// [`Error::SizeMismatch`] for an unbalance load built for a rotor of another size; as
+    /// [`HarmonicResponse::solve`].
     pub fn unbalance(&mut self, unbalance: &UnbalanceLoad, speed: f64) -> Result<Vec<Complex64>> {
-        let f = unbalance.amplitudes(self.rotor.n_dofs(), speed);
+        unbalance.check_rotor("harmonic response", self.rotor.n_dofs())?;
+        let f = unbalance.amplitudes(self.rotor.n_dofs(), speed)?;
         self.solve(speed, &f)
     }
 

@@ -428,7 +428,7 @@ impl<'a> TimeResponse<'a> {
             rotor.check_global_matrix("damping matrix", c)?;
         }
 
-        let (static_load, harmonic) = self.loads();
+        let (static_load, harmonic) = self.loads()?;
         let q_s = self.static_part(static_load)?;
         let free = rotor.free_lateral_dofs();
         // Output: the free index of every recorded DOF of every node, node by node; a
@@ -585,21 +585,25 @@ impl<'a> TimeResponse<'a> {
     }
 
     /// The static load (global) and the 1X complex amplitudes (global) of the built-in loads.
-    fn loads(&self) -> (Vec<f64>, Vec<Complex64>) {
+    fn loads(&self) -> Result<(Vec<f64>, Vec<Complex64>)> {
         let rotor = self.rotor;
         let mut harmonic = match &self.unbalance {
-            Some(u) => u.amplitudes(rotor.n_dofs(), self.speed),
+            Some(u) => {
+                u.check_rotor("time response", rotor.n_dofs())?;
+                u.amplitudes(rotor.n_dofs(), self.speed)?
+            }
             None => vec![Complex64::new(0.0, 0.0); rotor.n_dofs()],
         };
         let mut static_load = vec![0.0; rotor.n_dofs()];
         if let Some(t) = &self.thermal {
-            let (s, h) = t.static_and_harmonic(rotor);
+            t.check_rotor("time response", rotor)?;
+            let (s, h) = t.static_and_harmonic(rotor)?;
             static_load = s;
             for (a, b) in harmonic.iter_mut().zip(h) {
                 *a += b;
             }
         }
-        (static_load, harmonic)
+        Ok((static_load, harmonic))
     }
 
     /// The static part `q_s` (global numbering) under gravity and the static thermal load.

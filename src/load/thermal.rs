@@ -189,17 +189,52 @@ impl ThermalLoad {
         &self.ends
     }
 
-    /// The load vector of the moments as given (at t = 0), global numbering.
-    pub fn vector(&self, rotor: &Rotor) -> Vec<f64> {
-        self.vector_of(rotor, &self.moments, &self.ends)
+    /// Checks that `rotor` has the nodes and elements the moments were given for; `what`
+    /// names the caller.
+    ///
+    /// # Errors
+    /// [`Error::SizeMismatch`] naming both counts.
+    pub fn check_rotor(&self, what: &str, rotor: &Rotor) -> Result<()> {
+        let mismatch = |counted: &str, expected, found| Error::SizeMismatch {
+            what: format!("{what}: {counted} of the thermal load's rotor"),
+            expected,
+            found,
+        };
+        if self.moments.len() != rotor.n_nodes() {
+            return Err(mismatch("nodes", rotor.n_nodes(), self.moments.len()));
+        }
+        if self.ends.len() != rotor.elements().len() {
+            return Err(mismatch(
+                "elements",
+                rotor.elements().len(),
+                self.ends.len(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The load vector of the moments as given (at t = 0), global numbering of `rotor`, the
+    /// rotor the moments were given for.
+    ///
+    /// # Errors
+    /// [`Error::SizeMismatch`] for a rotor of another number of nodes or elements;
+    /// [`Error::Numerical`] for a load that overflows.
+    pub fn vector(&self, rotor: &Rotor) -> Result<Vec<f64>> {
+        self.check_rotor("thermal load vector", rotor)?;
+        let f = self.vector_of(rotor, &self.moments, &self.ends);
+        check_finite(&f)?;
+        Ok(f)
     }
 
     /// Splits the load into a static part and a 1X complex amplitude `F` (`f(t) = Re(F e^{jΩt})`):
     /// stator-fixed loads are static, rotor-fixed ones harmonic. Compute this once and evaluate
     /// `f(t)` from it in a time loop.
-    pub fn static_and_harmonic(&self, rotor: &Rotor) -> (Vec<f64>, Vec<Complex64>) {
-        let f0 = self.vector(rotor);
-        match self.frame {
+    ///
+    /// # Errors
+    /// As [`ThermalLoad::vector`].
+    pub fn static_and_harmonic(&self, rotor: &Rotor) -> Result<(Vec<f64>, Vec<Complex64>)> {
+        let f0 = self.vector(rotor)?;
+        Ok(match self.frame {
             ThermalFrame::StatorFixed => (f0, vec![Complex64::new(0.0, 0.0); rotor.n_dofs()]),
             ThermalFrame::RotorFixed => {
                 // (m_y, m_x) turned by 90°: f(t) = cos Ωt f(m) + sin Ωt f(R m) = Re((f − j f_R) e^{jΩt}).
@@ -214,6 +249,7 @@ impl ThermalLoad {
                     .map(|p| p.each_ref().map(quarter))
                     .collect();
                 let f90 = self.vector_of(rotor, &nodal, &ends);
+                check_finite(&f90)?;
                 let h = f0
                     .iter()
                     .zip(&f90)
@@ -221,7 +257,7 @@ impl ThermalLoad {
                     .collect();
                 (vec![0.0; rotor.n_dofs()], h)
             }
-        }
+        })
     }
 
     fn vector_of(
@@ -248,6 +284,17 @@ impl ThermalLoad {
             }
         }
         f
+    }
+}
+
+/// [`Error::Numerical`] unless every entry of the load vector `f` is finite.
+fn check_finite(f: &[f64]) -> Result<()> {
+    match f.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(Error::Numerical {
+            what: "thermal load",
+            reason: format!("load vector entry {i} overflows ({:e})", f[i]),
+        }),
+        None => Ok(()),
     }
 }
 

@@ -37,6 +37,8 @@ impl Unbalance {
 #[derive(Debug, Clone, PartialEq)]
 pub struct UnbalanceLoad {
     unbalances: Vec<Unbalance>,
+    /// Number of global DOFs of the rotor the load was built for.
+    n_dofs: usize,
 }
 
 impl UnbalanceLoad {
@@ -56,7 +58,10 @@ impl UnbalanceLoad {
             finite(format!("unbalance {i}: magnitude"), u.magnitude)?;
             finite(format!("unbalance {i}: phase"), u.phase)?;
         }
-        Ok(Self { unbalances })
+        Ok(Self {
+            unbalances,
+            n_dofs: rotor.n_dofs(),
+        })
     }
 
     /// The unbalances.
@@ -64,24 +69,83 @@ impl UnbalanceLoad {
         &self.unbalances
     }
 
-    /// Complex amplitudes of the forces at spin `speed` \[rad/s\], global numbering.
-    pub fn amplitudes(&self, n_dofs: usize, speed: f64) -> Vec<Complex64> {
+    /// Number of global DOFs of the rotor the load was built for: the length of its vectors.
+    pub fn n_dofs(&self) -> usize {
+        self.n_dofs
+    }
+
+    /// Checks that the load was built for a rotor of `n_dofs` global DOFs; `what` names the
+    /// caller.
+    ///
+    /// # Errors
+    /// [`Error::SizeMismatch`] naming both sizes.
+    pub fn check_rotor(&self, what: &str, n_dofs: usize) -> Result<()> {
+        if n_dofs == self.n_dofs {
+            Ok(())
+        } else {
+            Err(Error::SizeMismatch {
+                what: format!("{what}: DOFs of the unbalance load's rotor"),
+                expected: n_dofs,
+                found: self.n_dofs,
+            })
+        }
+    }
+
+    /// Checks that a vector of `len` global DOFs, `what`, fits the load's rotor.
+    fn check_size(&self, what: &str, len: usize) -> Result<()> {
+        if len == self.n_dofs {
+            Ok(())
+        } else {
+            Err(Error::SizeMismatch {
+                what: format!("unbalance load: {what}"),
+                expected: self.n_dofs,
+                found: len,
+            })
+        }
+    }
+
+    /// Complex amplitudes of the forces at spin `speed` \[rad/s\], global numbering of
+    /// `n_dofs` DOFs, which must be those of the rotor the load was built for.
+    ///
+    /// # Errors
+    /// [`Error::SizeMismatch`] for another `n_dofs`; [`Error::InvalidParameter`] for a
+    /// non-finite speed or forces that overflow.
+    pub fn amplitudes(&self, n_dofs: usize, speed: f64) -> Result<Vec<Complex64>> {
+        self.check_size("number of DOFs of the amplitudes", n_dofs)?;
+        let speed = finite("unbalance load: speed", speed)?;
         let mut f = vec![Complex64::new(0.0, 0.0); n_dofs];
         for u in &self.unbalances {
-            let fx = Complex64::from_polar(u.magnitude * speed * speed, u.phase);
+            let fx = Complex64::from_polar(force(u, speed)?, u.phase);
             f[Dof::X.global(u.node)] += fx;
             f[Dof::Y.global(u.node)] += Complex64::new(0.0, -1.0) * fx;
         }
-        f
+        Ok(f)
     }
 
-    /// Adds the forces at time `t` \[s\] and spin `speed` \[rad/s\] to `f` (global numbering).
-    pub fn add_at(&self, speed: f64, t: f64, f: &mut [f64]) {
+    /// Adds the forces at time `t` \[s\] and spin `speed` \[rad/s\] to `f`, in global
+    /// numbering of the rotor the load was built for.
+    ///
+    /// # Errors
+    /// [`Error::SizeMismatch`] for an `f` of another length; [`Error::InvalidParameter`] for a
+    /// non-finite speed or time, or forces that overflow.
+    pub fn add_at(&self, speed: f64, t: f64, f: &mut [f64]) -> Result<()> {
+        self.check_size("length of the force vector", f.len())?;
+        let speed = finite("unbalance load: speed", speed)?;
+        let t = finite("unbalance load: time", t)?;
         for u in &self.unbalances {
             let (s, c) = (speed * t + u.phase).sin_cos();
-            let a = u.magnitude * speed * speed;
+            let a = force(u, speed)?;
             f[Dof::X.global(u.node)] += a * c;
             f[Dof::Y.global(u.node)] += a * s;
         }
+        Ok(())
     }
+}
+
+/// The force amplitude m e Ω² \[N\] of `u` at `speed`, unless it overflows.
+fn force(u: &Unbalance, speed: f64) -> Result<f64> {
+    finite(
+        format!("unbalance at node {}: force m·e·Ω²", u.node),
+        u.magnitude * speed * speed,
+    )
 }

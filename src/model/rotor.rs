@@ -119,7 +119,7 @@ impl Rotor {
         {
             crate::error::finite("element temperature", t)?;
             let mut material = self.segments[seg].material.clone();
-            material.youngs_modulus = material.youngs_modulus_at(t);
+            material.youngs_modulus = material.youngs_modulus_at(t)?;
             *el = self.segments[seg].element(el.length, &material, el.effects)?;
         }
         Ok(rotor)

@@ -68,8 +68,19 @@ impl CoefficientTable {
         &self.frequencies
     }
 
-    /// Coefficients at `omega` by linear interpolation, held constant outside the table.
-    pub fn at(&self, omega: f64) -> SupportCoefficients {
+    /// Coefficients at `omega` \[rad/s\] by linear interpolation, held constant outside the
+    /// table.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] (`"bearing coefficients: frequency"`) for a non-finite
+    /// `omega`.
+    pub fn at(&self, omega: f64) -> Result<SupportCoefficients> {
+        let omega = finite("bearing coefficients: frequency", omega)?;
+        Ok(self.value_at(omega))
+    }
+
+    /// [`CoefficientTable::at`] of a finite `omega`.
+    fn value_at(&self, omega: f64) -> SupportCoefficients {
         let (i, j, t) = crate::interp::locate(&self.frequencies, omega);
         let (a, b) = (&self.coefficients[i], &self.coefficients[j]);
         let lerp = |p: &[[f64; 2]; 2], q: &[[f64; 2]; 2]| {
@@ -132,8 +143,8 @@ impl LinearBearing {
 
 impl Support for LinearBearing {
     fn coefficients(&self, omega: f64) -> Result<SupportCoefficients> {
-        crate::error::finite("bearing frequency", omega)?;
-        Ok(self.table.at(omega.abs()))
+        let omega = crate::error::finite("bearing frequency", omega)?;
+        Ok(self.table.value_at(omega.abs()))
     }
 
     fn is_frequency_dependent(&self) -> bool {

@@ -17,6 +17,9 @@ use super::TemperatureField;
 use crate::error::{Error, Result, finite};
 use nalgebra::{DMatrix, DVector};
 
+/// Sweeps of the SVD of a point fit before it is reported as not converged.
+const SVD_ITERATIONS: usize = 1000;
+
 /// A temperature field linear over each cross-section (module docs).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SectionField {
@@ -133,7 +136,14 @@ impl SectionField {
                 return Err(too_few());
             }
             let scaled = DMatrix::from_fn(a.nrows(), cols, |i, j| a[(i, j)] / norms[j]);
-            let svd = scaled.svd(true, true);
+            // Bounded: an SVD that has not converged in that many sweeps is an error.
+            let svd = scaled
+                .try_svd(true, true, f64::EPSILON, SVD_ITERATIONS)
+                .ok_or_else(|| Error::NotConverged {
+                    what: format!("temperature point fit at station {k} (SVD)"),
+                    iterations: SVD_ITERATIONS,
+                    change: f64::NAN,
+                })?;
             let (max, min) = (svd.singular_values.max(), svd.singular_values.min());
             if min.is_nan() || min <= 1e-9 * max {
                 return Err(too_few());
@@ -153,14 +163,30 @@ impl SectionField {
         &self.stations
     }
 
-    /// Mean temperature T_m(z) \[°C\].
-    pub fn mean_at(&self, z: f64) -> f64 {
+    /// Mean temperature T_m(z) \[°C\] at the axial position `z` \[m\].
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a non-finite `z`.
+    pub fn mean_at(&self, z: f64) -> Result<f64> {
+        Ok(self.mean_value(finite("section temperature field: z", z)?))
+    }
+
+    /// Transverse gradient (g_x, g_y)(z) \[K/m\] at the axial position `z` \[m\].
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] for a non-finite `z`.
+    pub fn gradient_at(&self, z: f64) -> Result<[f64; 2]> {
+        Ok(self.gradient_value(finite("section temperature field: z", z)?))
+    }
+
+    /// T_m(z); NaN for a NaN `z`.
+    fn mean_value(&self, z: f64) -> f64 {
         let (i, j, t) = crate::interp::locate(&self.stations, z);
         self.mean[i] + t * (self.mean[j] - self.mean[i])
     }
 
-    /// Transverse gradient (g_x, g_y)(z) \[K/m\].
-    pub fn gradient_at(&self, z: f64) -> [f64; 2] {
+    /// (g_x, g_y)(z); NaN for a NaN `z`.
+    fn gradient_value(&self, z: f64) -> [f64; 2] {
         let (i, j, t) = crate::interp::locate(&self.stations, z);
         let (a, b) = (self.gradient[i], self.gradient[j]);
         [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
@@ -168,8 +194,9 @@ impl SectionField {
 }
 
 impl TemperatureField for SectionField {
+    /// T(r, θ, z); NaN at a NaN coordinate, which the consumers of a field reject.
     fn temperature(&self, r: f64, theta: f64, z: f64) -> f64 {
-        let g = self.gradient_at(z);
-        self.mean_at(z) + r * (g[0] * theta.cos() + g[1] * theta.sin())
+        let g = self.gradient_value(z);
+        self.mean_value(z) + r * (g[0] * theta.cos() + g[1] * theta.sin())
     }
 }

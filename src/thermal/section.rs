@@ -195,7 +195,7 @@ impl ThermalSections {
         let (mut n, mut nx, mut ny) = (0.0, 0.0, 0.0);
         let (mut area, mut t_sum, mut t_max) = (0.0, 0.0, f64::NEG_INFINITY);
         for (x, y, t, w) in self.samples(section, z, field)? {
-            let e = material.youngs_modulus_at(t) * w;
+            let e = material.youngs_modulus_at(t)? * w;
             let s = e * material.thermal_strain(t, t_ref)?;
             (ea, eax, eay) = (ea + e, eax + e * x, eay + e * y);
             (n, nx, ny) = (n + s, nx + s * x, ny + s * y);
