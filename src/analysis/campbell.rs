@@ -276,6 +276,17 @@ impl<'a> Campbell<'a> {
             .collect();
         let stable: Vec<bool> = solutions.iter().map(|s| s.stability.stable).collect();
         let stability_threshold = threshold(&self.speeds, &max_real_part, &stable);
+        let crossings = critical_speeds
+            .iter()
+            .flat_map(|c| [c.speed, c.frequency, c.whirl_ratio, c.accuracy]);
+        crate::error::finite_results(
+            "campbell diagram",
+            max_real_part
+                .iter()
+                .copied()
+                .chain(crossings)
+                .chain(stability_threshold),
+        )?;
         Ok(CampbellDiagram {
             speeds: self.speeds.clone(),
             branches,

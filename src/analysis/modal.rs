@@ -259,6 +259,34 @@ pub struct ModalSolution {
     pub stability: Stability,
 }
 
+impl ModalSolution {
+    /// Every number of the solution (the contract of [`crate::limits`]: all finite).
+    fn numbers(&self) -> impl Iterator<Item = f64> + '_ {
+        let mode = |m: &'_ Mode| {
+            let complex = |c: &Complex64| [c.re, c.im];
+            complex(&m.eigenvalue)
+                .into_iter()
+                .chain([
+                    m.damped_frequency,
+                    m.natural_frequency,
+                    m.damping_ratio,
+                    m.log_dec,
+                    m.whirl_ratio,
+                    m.residual,
+                ])
+                .chain(m.support_frequency)
+                .chain(m.node_whirl_ratios.iter().copied())
+                .chain(m.shape.iter().flat_map(complex))
+                .collect::<Vec<f64>>()
+        };
+        let s = &self.stability;
+        [self.speed, s.max_real_part, s.residual]
+            .into_iter()
+            .chain(self.overdamped.iter().copied())
+            .chain(self.modes.iter().chain(&self.heavily_damped).flat_map(mode))
+    }
+}
+
 /// Damped, gyroscopic modal analysis of a rotor.
 ///
 /// ```
@@ -610,7 +638,7 @@ impl PreparedModal<'_> {
             .enumerate()
             .min_by(|a, b| a.1.damping_ratio.total_cmp(&b.1.damping_ratio))
             .map(|(i, _)| i);
-        Ok(ModalSolution {
+        let solution = ModalSolution {
             speed,
             modes,
             heavily_damped,
@@ -624,7 +652,9 @@ impl PreparedModal<'_> {
                 residual: verdict.residual,
                 reliable: verdict.residual <= RESIDUAL_TOLERANCE,
             },
-        })
+        };
+        crate::error::finite_results("modal analysis", solution.numbers())?;
+        Ok(solution)
     }
 
     /// The `wanted` lowest modes with ζ ≤ the limit, the heavily damped pairs and the real
@@ -730,6 +760,7 @@ impl PreparedModal<'_> {
         let matrices = &self.matrices;
         if self.solver == EigenSolver::Dense {
             let (values, vectors) = matrices.all_eigenpairs(speed, terms)?;
+            check_eigenvalues(&values)?;
             return Ok(Eigenpairs {
                 values,
                 vectors,
@@ -737,6 +768,7 @@ impl PreparedModal<'_> {
             });
         }
         let (values, vectors) = matrices.lowest(speed, terms, count, self.config.memory_limit)?;
+        check_eigenvalues(&values)?;
         let complete = values.len() == 2 * matrices.n() + terms.n_states();
         Ok(Eigenpairs {
             values,
@@ -797,6 +829,15 @@ impl PreparedModal<'_> {
         roots.sort_by(|a, b| b.value.total_cmp(&a.value));
         (modes, roots)
     }
+}
+
+/// [`Error::Numerical`] unless every eigenvalue is finite (an eigenvalue of the shift-inverted
+/// operator that is 0 to working precision is an infinite λ: a model out of range).
+fn check_eigenvalues(values: &[Complex64]) -> Result<()> {
+    crate::error::finite_results(
+        "modal eigenvalues",
+        values.iter().flat_map(|v| [v.re, v.im]),
+    )
 }
 
 /// Scales a shape so that its largest lateral translation is 1.

@@ -138,7 +138,8 @@ impl<'a> Statics<'a> {
     ///
     /// # Errors
     /// [`Error::NodeOutOfRange`] or [`Error::InvalidParameter`] for a bad nodal load, a load
-    /// vector of the wrong length or with a non-finite entry.
+    /// vector of the wrong length or with a non-finite entry; [`Error::Numerical`] if the sum
+    /// overflows.
     pub fn load_vector(&self) -> Result<Vec<f64>> {
         let rotor = self.rotor;
         let mut f = if self.gravity {
@@ -170,6 +171,7 @@ impl<'a> Statics<'a> {
                 *fi += finite(format!("static load vector {k}[{i}]"), *vi)?;
             }
         }
+        crate::error::finite_results("static load vector", f.iter().copied())?;
         Ok(f)
     }
 
@@ -177,7 +179,9 @@ impl<'a> Statics<'a> {
     ///
     /// # Errors
     /// [`Error::Singular`] if supports and constraints do not restrain the rotor; errors of
-    /// the loads ([`Statics::load_vector`]) or of the supports' coefficients.
+    /// the loads ([`Statics::load_vector`]) or of the supports' coefficients;
+    /// [`Error::Numerical`] if a displacement, support force or reaction is not finite (a
+    /// model far too soft for its loads).
     pub fn solve(&self) -> Result<StaticSolution> {
         let rotor = self.rotor;
         let n = rotor.n_dofs();
@@ -266,7 +270,7 @@ impl<'a> Statics<'a> {
             support_forces[s][axis] += diag_mean * x[nf + m];
         }
         let kq = mat_vec(&k_total, &q);
-        let constraint_reactions = rotor
+        let constraint_reactions: Vec<ConstraintReaction> = rotor
             .constraints()
             .iter()
             .map(|&(node, dof)| {
@@ -278,6 +282,14 @@ impl<'a> Statics<'a> {
                 }
             })
             .collect();
+        let reactions = constraint_reactions.iter().map(|r| r.value);
+        crate::error::finite_results(
+            "static analysis",
+            q.iter()
+                .copied()
+                .chain(support_forces.iter().flatten().copied())
+                .chain(reactions),
+        )?;
         Ok(StaticSolution {
             displacements: nodal(&q),
             support_forces,

@@ -532,6 +532,14 @@ impl<'a> TimeResponse<'a> {
         let samples = x.first().map_or(0, Vec::len);
         let start = discard.div_ceil(self.decimation) * self.decimation;
         let interval = dt * self.decimation as f64;
+        let recorded = [&x, &y, &theta_x, &theta_y].into_iter().flatten().flatten();
+        crate::error::finite_results(
+            "time response",
+            recorded
+                .copied()
+                .chain(static_displacement.iter().flatten().copied())
+                .chain(static_rotation.iter().flatten().copied()),
+        )?;
         Ok(TimeHistory {
             speed,
             sample_interval: interval,

@@ -102,7 +102,8 @@ impl<'a> UndampedModal<'a> {
     ///
     /// # Errors
     /// A support error at the chosen frequency, a mass matrix that is not positive definite,
-    /// [`Error::TooLarge`] beyond the memory limit, or an eigensolver failure.
+    /// [`Error::TooLarge`] beyond the memory limit, or an eigensolver failure, including
+    /// [`Error::Numerical`] for a frequency or shape that is not finite.
     pub fn solve(&self) -> Result<Vec<UndampedMode>> {
         let rotor = self.rotor;
         non_negative(
@@ -143,7 +144,7 @@ impl<'a> UndampedModal<'a> {
         let mut order: Vec<usize> = (0..values.len()).collect();
         order.sort_by(|&x, &y| values[x].total_cmp(&values[y]));
         order.truncate(self.modes);
-        Ok(order
+        let modes: Vec<UndampedMode> = order
             .into_iter()
             .map(|j| {
                 let w2 = values[j];
@@ -169,7 +170,14 @@ impl<'a> UndampedModal<'a> {
                     shape: matrices.free.expand_vector(&local, rotor.n_dofs()),
                 }
             })
-            .collect())
+            .collect();
+        let numbers = modes.iter().flat_map(|m| {
+            [m.omega_squared, m.natural_frequency]
+                .into_iter()
+                .chain(m.shape.iter().copied())
+        });
+        crate::error::finite_results("undamped modal analysis", numbers)?;
+        Ok(modes)
     }
 
     /// The symmetric part of K + K_s(ω) on the free lateral DOFs.

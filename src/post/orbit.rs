@@ -27,8 +27,14 @@ impl Orbit {
     /// Orbit of the samples `x[n]`, `y[n]` (e.g. the x and y DOFs of one node over time). For a
     /// periodic orbit sample whole periods, or the centre is biased towards the extra part.
     ///
+    /// The samples are scaled by a power of two near their largest magnitude before they are
+    /// summed and differenced, so that samples near the largest finite number do not overflow
+    /// (scaling by a power of two is exact: the results are those of the unscaled formulas
+    /// wherever these do not overflow).
+    ///
     /// Errors ([`Error::InvalidParameter`]): no samples, a non-finite sample, `x` and `y` of
-    /// different lengths.
+    /// different lengths; [`Error::Numerical`] if the peak-to-peak amplitude or the radius
+    /// exceeds the largest finite number.
     pub fn from_samples(x: &[f64], y: &[f64]) -> Result<Orbit> {
         check_samples("orbit x", x)?;
         check_samples("orbit y", y)?;
@@ -39,26 +45,50 @@ impl Orbit {
                 reason: "must equal the number of x samples",
             });
         }
+        let largest = x.iter().chain(y).map(|v| v.abs()).fold(0.0, f64::max);
+        if largest == 0.0 {
+            return Ok(Orbit {
+                centre: [0.0; 2],
+                peak_to_peak: [0.0; 2],
+                max_radius: 0.0,
+            });
+        }
+        // s = 2^⌊log2 max |v|⌋ (within 2^±1000, exact): v / s is exact and of magnitude < 2.
+        let s = 2f64.powi((largest.log2().floor() as i32).clamp(-1000, 1000));
         let n = x.len() as f64;
-        let centre = [x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n];
+        let mean = |v: &[f64]| v.iter().map(|a| a / s).sum::<f64>() / n;
+        let (cx, cy) = (mean(x), mean(y));
         let range = |v: &[f64]| {
             let (lo, hi) = v
                 .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &s| {
-                    (lo.min(s), hi.max(s))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &a| {
+                    (lo.min(a / s), hi.max(a / s))
                 });
-            hi - lo
+            (hi - lo) * s
         };
         let max_radius = x
             .iter()
             .zip(y)
-            .map(|(a, b)| (a - centre[0]).hypot(b - centre[1]))
-            .fold(0.0, f64::max);
-        Ok(Orbit {
-            centre,
+            .map(|(a, b)| (a / s - cx).hypot(b / s - cy))
+            .fold(0.0, f64::max)
+            * s;
+        let orbit = Orbit {
+            centre: [cx * s, cy * s],
             peak_to_peak: [range(x), range(y)],
             max_radius,
-        })
+        };
+        let values = orbit.centre.iter().chain(&orbit.peak_to_peak);
+        if values.chain([&orbit.max_radius]).all(|v| v.is_finite()) {
+            Ok(orbit)
+        } else {
+            Err(Error::Numerical {
+                what: "orbit",
+                reason: format!(
+                    "the peak-to-peak amplitude or the radius of samples up to {largest:e} m \
+                     exceeds the largest finite number"
+                ),
+            })
+        }
     }
 }
 
@@ -210,4 +240,30 @@ fn reduce_half_turn(angle: f64) -> f64 {
         a += PI;
     }
     a
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn samples_near_the_largest_float_do_not_overflow() {
+        let big = 0.9 * f64::MAX;
+        let orbit = Orbit::from_samples(&[big, big], &[-big, -big]).unwrap();
+        assert_eq!(orbit.centre, [big, -big]);
+        assert_eq!((orbit.peak_to_peak, orbit.max_radius), ([0.0; 2], 0.0));
+        // A peak-to-peak of 1.8 f64::MAX is not a number.
+        assert!(matches!(
+            Orbit::from_samples(&[big, -big], &[0.0, 0.0]),
+            Err(Error::Numerical { .. })
+        ));
+        let tiny = f64::MIN_POSITIVE * f64::EPSILON;
+        let orbit = Orbit::from_samples(&[tiny, -tiny], &[0.0, 0.0]).unwrap();
+        assert_eq!(
+            (orbit.centre, orbit.peak_to_peak[0]),
+            ([0.0; 2], 2.0 * tiny)
+        );
+        let orbit = Orbit::from_samples(&[1.0, 3.0], &[0.0, 0.0]).unwrap();
+        assert_eq!((orbit.centre, orbit.max_radius), ([2.0, 0.0], 1.0));
+    }
 }
