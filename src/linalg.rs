@@ -17,7 +17,8 @@ use crate::model::GlobalMatrix;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{LuRef, NumericLu, SymbolicLu, factorize_symbolic_lu};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{ColMut, Conj, Par};
+use faer::{ColMut, Conj, Mat, Par};
+use num_complex::Complex64;
 
 /// Condition-number estimate of the equilibrated matrix above which a system is singular.
 pub const SINGULAR_CONDITION: f64 = 1e14;
@@ -428,10 +429,125 @@ impl Abs for f64 {
     }
 }
 
-impl Abs for num_complex::Complex64 {
+impl Abs for Complex64 {
     fn abs_value(&self) -> f64 {
         self.re.abs() + self.im.abs()
     }
+}
+
+/// An entry type of [`dense_eigen`]: real or complex.
+pub(crate) trait EigenScalar:
+    Copy + std::ops::MulAssign<f64> + std::ops::DivAssign<f64> + Abs
+{
+    /// The zero entry.
+    const ZERO: Self;
+    /// True if every part is finite.
+    fn is_finite_value(&self) -> bool;
+    /// faer's eigendecomposition: eigenvalues and eigenvectors (columns), or faer's error.
+    fn eigen_of(a: &Mat<Self>) -> std::result::Result<(Vec<Complex64>, Mat<Complex64>), String>;
+}
+
+impl EigenScalar for f64 {
+    const ZERO: Self = 0.0;
+    fn is_finite_value(&self) -> bool {
+        self.is_finite()
+    }
+    fn eigen_of(a: &Mat<f64>) -> std::result::Result<(Vec<Complex64>, Mat<Complex64>), String> {
+        let eig = a.eigen().map_err(|e| format!("{e:?}"))?;
+        let values = eig.S().column_vector().iter().copied().collect();
+        Ok((values, eig.U().to_owned()))
+    }
+}
+
+impl EigenScalar for Complex64 {
+    const ZERO: Self = Complex64::new(0.0, 0.0);
+    fn is_finite_value(&self) -> bool {
+        self.re.is_finite() && self.im.is_finite()
+    }
+    fn eigen_of(
+        a: &Mat<Complex64>,
+    ) -> std::result::Result<(Vec<Complex64>, Mat<Complex64>), String> {
+        let eig = a.eigen().map_err(|e| format!("{e:?}"))?;
+        let values = eig.S().column_vector().iter().copied().collect();
+        Ok((values, eig.U().to_owned()))
+    }
+}
+
+/// Entries below this fraction of a dense matrix's largest entry are set to zero before
+/// faer's eigensolver: a perturbation far below the solver's own backward error (ε‖A‖), which
+/// keeps its QR iteration out of the subnormal range, where it was seen to spin (issue 12:
+/// rows of 1e200 next to rows of 1e-200).
+const FLUSH_BELOW: f64 = 1e-200;
+
+/// Every eigenvalue and eigenvector (columns) of the dense square matrix `a`, by faer's QR
+/// algorithm, guarded against what makes it fail or spin (issue 12): an entry that is not
+/// finite is an [`Error::Numerical`]; the matrix is scaled by a power of two to a largest
+/// entry of 1 (exact) and entries below [`FLUSH_BELOW`] of it are set to zero; with
+/// `balanced`, Parlett–Reinsch balancing ([`balance`]) comes first, and the eigenvectors are
+/// returned in the coordinates of `a`. Eigenvalues that are not finite once scaled back are
+/// an [`Error::Numerical`] as well. `what` names the problem in errors.
+pub(crate) fn dense_eigen<T: EigenScalar>(
+    what: &'static str,
+    mut a: Mat<T>,
+    balanced: bool,
+) -> Result<(Vec<Complex64>, Mat<Complex64>)> {
+    let (rows, cols) = (a.nrows(), a.ncols());
+    for j in 0..cols {
+        for i in 0..rows {
+            if !a[(i, j)].is_finite_value() {
+                return Err(Error::Numerical {
+                    what,
+                    reason: format!("matrix entry ({i}, {j}) is not finite"),
+                });
+            }
+        }
+    }
+    // Balancing first (on the matrix scaled, not flushed: it may raise small entries).
+    let mut scale = 1.0;
+    let d = if balanced {
+        scale = normalize(&mut a, false);
+        balance(&mut a)
+    } else {
+        vec![1.0; rows]
+    };
+    scale *= normalize(&mut a, true);
+    let (values, vectors) = T::eigen_of(&a).map_err(|reason| Error::Numerical { what, reason })?;
+    let values: Vec<Complex64> = values.into_iter().map(|v| v * scale).collect();
+    if let Some(v) = values.iter().find(|v| !v.is_finite_value()) {
+        return Err(Error::Numerical {
+            what,
+            reason: format!("eigenvalue {v} is not finite"),
+        });
+    }
+    let vectors = Mat::from_fn(vectors.nrows(), vectors.ncols(), |i, j| {
+        vectors[(i, j)] * d[i]
+    });
+    Ok((values, vectors))
+}
+
+/// Scales `a` (finite) by a power of two `1/s` to a largest entry in [1, 2) and, with `flush`,
+/// sets the entries below [`FLUSH_BELOW`] to zero; returns `s` (1 for a zero matrix).
+fn normalize<T: EigenScalar>(a: &mut Mat<T>, flush: bool) -> f64 {
+    let mut largest = 0.0f64;
+    for j in 0..a.ncols() {
+        for i in 0..a.nrows() {
+            largest = largest.max(a[(i, j)].abs_value());
+        }
+    }
+    if largest == 0.0 || !largest.is_finite() {
+        return 1.0;
+    }
+    let s = 2f64.powi((largest.log2().floor() as i32).clamp(-1000, 1000));
+    for j in 0..a.ncols() {
+        for i in 0..a.nrows() {
+            let v = &mut a[(i, j)];
+            *v /= s;
+            if flush && v.abs_value() < FLUSH_BELOW {
+                *v = T::ZERO;
+            }
+        }
+    }
+    s
 }
 
 #[cfg(test)]
@@ -549,6 +665,76 @@ mod tests {
             Factorization::new(&nan, "nan", ""),
             Err(Error::Numerical { .. })
         ));
+    }
+
+    /// faer's QR algorithm spun for minutes on rows of 1e200 next to rows of 1e-200 (issue
+    /// 12); guarded, it returns at once. Non-finite entries are errors, not spins.
+    #[test]
+    fn dense_eigen_returns_on_hostile_matrices() {
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let n = 120;
+            let entry = |i: usize, j: usize| (1 + (i * 7 + j * 3) % 11) as f64;
+            let mixed = Mat::from_fn(
+                n,
+                n,
+                |i, j| if i < 3 { 1e200 } else { 1e-200 } * entry(i, j),
+            );
+            let results = [
+                dense_eigen("mixed", mixed.clone(), false).map(|(v, _)| v.len()),
+                dense_eigen("mixed", mixed, true).map(|(v, _)| v.len()),
+                dense_eigen(
+                    "nan",
+                    Mat::from_fn(4, 4, |i, j| f64::NAN * (i + j) as f64),
+                    true,
+                )
+                .map(|(v, _)| v.len()),
+                dense_eigen("inf", Mat::from_fn(4, 4, |i, _| 1.0 / i as f64), false)
+                    .map(|(v, _)| v.len()),
+            ];
+            let _ = tx.send(results);
+        });
+        let results = rx
+            .recv_timeout(std::time::Duration::from_secs(20))
+            .expect("dense_eigen did not return within 20 s");
+        assert_eq!(results[0], Ok(120));
+        assert_eq!(results[1], Ok(120));
+        assert!(matches!(
+            results[2],
+            Err(Error::Numerical { what: "nan", .. })
+        ));
+        assert!(matches!(
+            results[3],
+            Err(Error::Numerical { what: "inf", .. })
+        ));
+    }
+
+    /// Scaling and balancing keep the eigenvalues and give the eigenvectors of the input.
+    #[test]
+    fn dense_eigen_undoes_its_scaling() {
+        // Upper triangular: eigenvalues on the diagonal, 1e150 times a graded matrix.
+        let a = Mat::from_fn(3, 3, |i, j| {
+            1e150
+                * if i <= j {
+                    [[1.0, 1e3, 1e-3], [0.0, 2.0, 5.0], [0.0, 0.0, 3.0]][i][j]
+                } else {
+                    0.0
+                }
+        });
+        let (values, vectors) = dense_eigen("triangular", a.clone(), true).unwrap();
+        let mut re: Vec<f64> = values.iter().map(|v| v.re / 1e150).collect();
+        re.sort_by(f64::total_cmp);
+        for (v, e) in re.iter().zip([1.0, 2.0, 3.0]) {
+            assert!((v - e).abs() < 1e-12, "{v} vs {e}");
+        }
+        for (k, lambda) in values.iter().enumerate() {
+            let x: Vec<Complex64> = (0..3).map(|i| vectors[(i, k)]).collect();
+            let norm = x.iter().map(|v| v.norm()).fold(0.0, f64::max);
+            for i in 0..3 {
+                let ax: Complex64 = (0..3).map(|j| x[j] * a[(i, j)]).sum();
+                assert!((ax - lambda * x[i]).norm() <= 1e-12 * 1e153 * norm);
+            }
+        }
     }
 
     #[test]

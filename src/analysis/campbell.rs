@@ -221,8 +221,9 @@ impl<'a> Campbell<'a> {
 
     /// Relative tolerance in Ω and cap on the modal solves per critical speed of the
     /// refinement (module docs; default [`CRITICAL_SPEED_TOLERANCE`] = 1e-10 and
-    /// [`CRITICAL_SPEED_ITERATIONS`] = 50). `max_iterations = 0` keeps the linear interpolation
-    /// between grid speeds.
+    /// [`CRITICAL_SPEED_ITERATIONS`] = 50; at most
+    /// [`MAX_ITERATIONS`](crate::limits::MAX_ITERATIONS)). `max_iterations = 0` keeps the
+    /// linear interpolation between grid speeds.
     pub fn refinement(mut self, tolerance: f64, max_iterations: usize) -> Self {
         self.tolerance = tolerance;
         self.max_iterations = max_iterations;
@@ -233,9 +234,10 @@ impl<'a> Campbell<'a> {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for no speeds, speeds that are not finite and strictly
-    /// increasing, no branches, a non-finite order or a refinement tolerance that is not finite
-    /// and positive; errors of the modal analysis at any grid speed (not at the refinement's
-    /// trial speeds: module docs).
+    /// increasing, no branches, a non-finite order, a refinement tolerance that is not finite
+    /// and positive or more than [`MAX_ITERATIONS`](crate::limits::MAX_ITERATIONS) refinement
+    /// iterations; errors of the modal analysis at any grid speed (not at the refinement's
+    /// trial speeds: module docs); [`Error::Numerical`] for a result that is not finite.
     pub fn solve(&self) -> Result<CampbellDiagram> {
         if self.speeds.is_empty() || self.modes == 0 {
             return Err(Error::InvalidParameter {
@@ -258,6 +260,7 @@ impl<'a> Campbell<'a> {
             finite("campbell: orders", *o)?;
         }
         positive("campbell: refinement tolerance", self.tolerance)?;
+        crate::limits::check_iterations("campbell: refinement iterations", self.max_iterations)?;
         // Extra candidate modes so that a branch can be followed past a crossing.
         let prepared = self.modal.clone().modes(2 * self.modes + 4).prepare()?;
         let solutions = map_all(&self.speeds, |&w| prepared.solve_at(w))

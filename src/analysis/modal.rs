@@ -64,7 +64,9 @@
 //!
 //! **Frequency-dependent supports** (errata E6) follow a [`SupportPolicy`].
 
-use super::system::{FreeMatrices, SupportEvaluation, SupportTerms, dense_memory, support_terms};
+use super::system::{
+    FreeMatrices, SupportEvaluation, SupportTerms, check_memory, dense_memory, support_terms,
+};
 use crate::error::{Error, Result, finite, positive};
 use crate::model::{DOF_PER_NODE, Dof, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use faer::Mat;
@@ -377,7 +379,7 @@ impl<'a> Modal<'a> {
     }
 
     /// Relative tolerance and iteration limit of the mode-frequency iteration (default 1e-8,
-    /// 100).
+    /// 100; at most [`MAX_ITERATIONS`](crate::limits::MAX_ITERATIONS)).
     pub fn iteration(mut self, tolerance: f64, max_iterations: usize) -> Self {
         self.tolerance = tolerance;
         self.max_iterations = max_iterations;
@@ -434,12 +436,14 @@ impl<'a> Modal<'a> {
     /// Prepares the structural matrices once, for solves at many speeds.
     ///
     /// # Errors
-    /// Invalid settings, [`Error::TooLarge`] for a dense solve beyond the memory limit, or a
-    /// mass matrix that is not positive definite.
+    /// Invalid settings (among them more than
+    /// [`MAX_ITERATIONS`](crate::limits::MAX_ITERATIONS) iterations), [`Error::TooLarge`] for
+    /// a dense solve beyond the memory limit, or a mass matrix that is not positive definite.
     pub fn prepare(&self) -> Result<PreparedModal<'a>> {
         finite("modal analysis: speed", self.speed)?;
         positive("modal analysis: start_frequency", self.start_frequency)?;
         positive("modal analysis: tolerance", self.tolerance)?;
+        crate::limits::check_iterations("modal analysis: max_iterations", self.max_iterations)?;
         positive("modal analysis: memory_limit", self.memory_limit)?;
         if !(self.max_damping_ratio > 0.0 && self.max_damping_ratio <= 1.0) {
             return Err(Error::InvalidParameter {
@@ -458,16 +462,13 @@ impl<'a> Modal<'a> {
         let matrices = FreeMatrices::new(self.rotor, self.damping)?;
         let solver = self.resolved_solver();
         if solver == EigenSolver::Dense {
-            let bytes = dense_memory(matrices.n(), self.support_states());
-            if bytes > self.memory_limit {
-                return Err(Error::TooLarge {
-                    what: "dense modal solver",
-                    size: matrices.n(),
-                    bytes,
-                    limit: self.memory_limit,
-                    hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
-                });
-            }
+            check_memory(
+                "dense modal solver",
+                matrices.n(),
+                dense_memory(matrices.n(), self.support_states()),
+                self.memory_limit,
+                "use EigenSolver::Auto or ShiftInvert for the lowest modes",
+            )?;
         }
         Ok(PreparedModal {
             rotor: self.rotor,

@@ -37,9 +37,9 @@
 //! of its time in a norm over its whole basis at every step: ~10× slower here.)
 
 use super::axisymmetric::Pairing;
-use super::system::{FreeMatrices, SupportTerms, add_product};
+use super::system::{FreeMatrices, SupportTerms, add_product, check_memory};
 use crate::error::{Error, Result};
-use crate::linalg::{SparseLu, ruiz_equilibrate};
+use crate::linalg::{SparseLu, dense_eigen, ruiz_equilibrate};
 use crate::model::GlobalMatrix;
 use crate::model::dof::sparse_from_triplets;
 use faer::Mat;
@@ -95,29 +95,16 @@ impl FreeMatrices {
         let omega = typical_frequency(&k, &self.m);
         let states = StateScaling::new(terms, omega);
         let op = shifted(|shift| PencilOperator::new(self, terms, &k, &d, &states, omega, shift))?;
-        let mut t = dense_operator(&op);
+        let t = dense_operator(&op);
         let (mu, vectors) =
             match Pairing::new(&self.free, terms).and_then(|p| p.reduce(&t).map(|h| (p, h))) {
-                Some((pairing, mut h)) => {
-                    let scale = crate::linalg::balance(&mut h);
-                    let eig = h.eigen().map_err(|e| Error::Numerical {
-                        what: "complex state-space eigenproblem",
-                        reason: format!("{e:?}"),
-                    })?;
-                    let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-                    let u = eig.U();
-                    let u = Mat::from_fn(u.nrows(), u.ncols(), |i, j| u[(i, j)] * scale[i]);
+                Some((pairing, h)) => {
+                    let (values, u) = dense_eigen("complex state-space eigenproblem", h, true)?;
                     pairing.expand(&values, &u, n)
                 }
                 None => {
-                    let scale = crate::linalg::balance(&mut t);
-                    let eig = t.eigen().map_err(|e| Error::Numerical {
-                        what: "state-space eigenproblem",
-                        reason: format!("{e:?}"),
-                    })?;
-                    let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-                    let u = eig.U();
-                    let vectors = Mat::from_fn(n, values.len(), |i, j| u[(i, j)] * scale[i]);
+                    let (values, u) = dense_eigen("state-space eigenproblem", t, true)?;
+                    let vectors = Mat::from_fn(n, values.len(), |i, j| u[(i, j)]);
                     (values, vectors)
                 }
             };
@@ -324,8 +311,7 @@ impl FreeMatrices {
                 .map(|(a, b)| a.conj() * b)
                 .sum()
         });
-        let eig = h.eigen().ok()?;
-        let (mu, y) = (eig.S().column_vector(), eig.U());
+        let (mu, y) = dense_eigen("refined cluster", h, false).ok()?;
         let mut refined: Vec<(Complex64, Vec<Complex64>)> = (0..size)
             .map(|c| {
                 let q = (0..n)
@@ -371,17 +357,7 @@ impl FreeMatrices {
         let op = shifted(|shift| SymmetricOperator::new(k_sym, &self.m, shift * omega * omega))?;
         let (mu, vectors) = match count {
             Some(count) => arnoldi(&op, count, n, memory_limit)?,
-            None => {
-                let mut t = dense_operator(&op);
-                let scale = crate::linalg::balance(&mut t);
-                let eig = t.eigen().map_err(|e| Error::Numerical {
-                    what: "undamped eigenproblem",
-                    reason: format!("{e:?}"),
-                })?;
-                let values: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-                let u = eig.U();
-                (values, Mat::from_fn(n, n, |i, j| u[(i, j)] * scale[i]))
-            }
+            None => dense_eigen("undamped eigenproblem", dense_operator(&op), true)?,
         };
         let values = mu.iter().map(|m| op.sigma + 1.0 / m.re).collect();
         // Eigenvectors of a real eigenvalue are real up to a phase: rotate it out.
@@ -808,16 +784,13 @@ fn arnoldi(
     let count = count.min(dim);
     let mut m = (2 * count + 20).min(dim);
     loop {
-        let bytes = 8.0 * dim as f64 * (m + 1) as f64 + 16.0 * rows as f64 * count as f64;
-        if bytes > memory_limit {
-            return Err(Error::TooLarge {
-                what: "shift-invert eigensolver (Arnoldi basis)",
-                size: dim,
-                bytes,
-                limit: memory_limit,
-                hint: "ask for fewer modes",
-            });
-        }
+        check_memory(
+            "shift-invert eigensolver (Arnoldi basis)",
+            dim,
+            8.0 * dim as f64 * (m + 1) as f64 + 16.0 * rows as f64 * count as f64,
+            memory_limit,
+            "ask for fewer modes",
+        )?;
         // Basis V (dim × (m+1)) and Hessenberg H ((m+1) × m), from a start vector with every
         // component present. Classical Gram–Schmidt twice, as matrix–vector products.
         let mut v = Mat::<f64>::zeros(dim, m + 1);
@@ -860,11 +833,7 @@ fn arnoldi(
             }
         }
         let hm = Mat::from_fn(size, size, |i, j| h[(i, j)]);
-        let eig = hm.eigen().map_err(|e| Error::Numerical {
-            what: "Arnoldi Ritz values",
-            reason: format!("{e:?}"),
-        })?;
-        let (s, y) = (eig.S().column_vector(), eig.U());
+        let (s, y) = dense_eigen("Arnoldi Ritz values", hm, false)?;
         let mut order: Vec<usize> = (0..size).collect();
         order.sort_by(|&a, &b| s[b].norm().total_cmp(&s[a].norm()));
         order.truncate(count);

@@ -229,6 +229,27 @@ fn frobenius(a: &GlobalMatrix) -> f64 {
         .sqrt()
 }
 
+/// The one memory check of the analyses, before any dense allocation: [`Error::TooLarge`] if
+/// `bytes` (the estimate for a problem of `size` unknowns) exceed `limit` \[bytes\].
+pub(crate) fn check_memory(
+    what: &'static str,
+    size: usize,
+    bytes: f64,
+    limit: f64,
+    hint: &'static str,
+) -> Result<()> {
+    if bytes.is_nan() || bytes > limit {
+        return Err(Error::TooLarge {
+            what,
+            size,
+            bytes,
+            limit,
+            hint,
+        });
+    }
+    Ok(())
+}
+
 /// Bytes the dense solver needs for `n` free DOFs and `states` support states: the real
 /// operator of the state size, its complex eigenvectors and faer's workspace (about three more
 /// real matrices of the state size).

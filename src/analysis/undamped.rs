@@ -11,7 +11,7 @@
 //! Section 2.4.
 
 use super::modal::{AUTO_DENSE_LIMIT, DEFAULT_MEMORY_LIMIT, EigenSolver};
-use super::system::FreeMatrices;
+use super::system::{FreeMatrices, check_memory};
 use crate::error::{Error, Result, non_negative, positive};
 use crate::model::dof::sparse_from_triplets;
 use crate::model::{DofSelection, GlobalMatrix, Rotor};
@@ -127,16 +127,13 @@ impl<'a> UndampedModal<'a> {
             EigenSolver::ShiftInvert => false,
         };
         let (values, vectors) = if dense {
-            let bytes = 8.0 * 6.0 * (n as f64).powi(2) + 16.0 * (n as f64).powi(2);
-            if bytes > self.memory_limit {
-                return Err(Error::TooLarge {
-                    what: "dense undamped modal solver",
-                    size: n,
-                    bytes,
-                    limit: self.memory_limit,
-                    hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
-                });
-            }
+            check_memory(
+                "dense undamped modal solver",
+                n,
+                8.0 * 6.0 * (n as f64).powi(2) + 16.0 * (n as f64).powi(2),
+                self.memory_limit,
+                "use EigenSolver::Auto or ShiftInvert for the lowest modes",
+            )?;
             matrices.undamped(&k, None, self.memory_limit)?
         } else {
             matrices.undamped(&k, Some(self.modes.min(n)), self.memory_limit)?
