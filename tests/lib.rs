@@ -11,6 +11,7 @@ mod element_effects;
 mod elements;
 mod frequency_response;
 mod harmonic;
+mod hostile_input;
 mod loads;
 mod modal;
 mod modal_trust;
