@@ -1,5 +1,12 @@
 #![doc = include_str!("../README.md")]
 #![warn(missing_docs)]
+// No panics on user-reachable paths (issue 12): bad input is an `Error`, never an unwrap.
+// Tests may unwrap; an `#[allow]` in the library needs a comment showing why the failure is
+// impossible by construction.
+#![cfg_attr(
+    not(test),
+    deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 
 pub mod analysis;
 pub mod damping;

@@ -262,7 +262,8 @@ impl<'a> Campbell<'a> {
         positive("campbell: refinement tolerance", self.tolerance)?;
         crate::limits::check_iterations("campbell: refinement iterations", self.max_iterations)?;
         // Extra candidate modes so that a branch can be followed past a crossing.
-        let prepared = self.modal.clone().modes(2 * self.modes + 4).prepare()?;
+        let candidates = self.modes.saturating_mul(2).saturating_add(4);
+        let prepared = self.modal.clone().modes(candidates).prepare()?;
         let solutions = map_all(&self.speeds, |&w| prepared.solve_at(w))
             .into_iter()
             .collect::<Result<Vec<_>>>()?;

@@ -177,7 +177,8 @@ impl Receptance {
         self.outputs
             .iter()
             .position(|&o| o == (node, dof))
-            .map(|k| self.values[k].as_slice())
+            .and_then(|k| self.values.get(k))
+            .map(Vec::as_slice)
             .ok_or(Error::InvalidParameter {
                 field: format!("receptance: output DOF {} of node {node}", dof.name()),
                 value: node as f64,

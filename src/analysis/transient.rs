@@ -178,8 +178,12 @@ impl TimeHistory {
             Dof::ThetaY => &self.theta_y,
             Dof::Z => return Err(not_recorded("axial motion is not integrated")),
         };
-        history.get(k).map(Vec::as_slice).ok_or_else(|| {
-            not_recorded("rotations are recorded only with TimeResponse::record_rotations(true)")
+        history.get(k).map(Vec::as_slice).ok_or_else(|| match dof {
+            Dof::ThetaX | Dof::ThetaY => not_recorded(
+                "rotations are recorded only with TimeResponse::record_rotations(true)",
+            ),
+            // A history edited to fewer x or y entries than nodes.
+            _ => not_recorded("has no history for this node"),
         })
     }
 
@@ -188,8 +192,7 @@ impl TimeHistory {
     /// # Errors
     /// As [`TimeHistory::samples`] and [`Orbit::from_samples`].
     pub fn orbit(&self, node: usize) -> Result<Orbit> {
-        let k = self.index(node)?;
-        Orbit::from_samples(&self.x[k], &self.y[k])
+        Orbit::from_samples(self.samples(node, Dof::X)?, self.samples(node, Dof::Y)?)
     }
 
     /// The amplitude spectrum of `dof` (x or y) at `node` about its mean
