@@ -26,6 +26,11 @@ use crate::error::{Error, Result};
 /// typo or a hostile input asking for more memory than a machine has.
 pub const MAX_ELEMENTS: usize = 100_000;
 
+/// The most cells of the thermal grid of a
+/// [`SteadyConduction`](crate::thermal::SteadyConduction) (radial × axial): a cell size typed
+/// a thousand times too small is an error, not an allocation failure.
+pub const MAX_THERMAL_CELLS: usize = 2_000_000;
+
 /// The most iterations an iterative analysis may be asked for (the mode-frequency iteration
 /// of [`Modal::iteration`](crate::Modal::iteration), the critical-speed refinement of
 /// [`Campbell::refinement`](crate::Campbell::refinement)), each a full eigenvalue solve.
@@ -252,6 +257,9 @@ mod tests {
             assert!(SHEAR_MODULUS.max >= YOUNGS_MODULUS.max);
         }
         assert!(TOO_MANY_ITERATIONS.contains(&MAX_ITERATIONS.to_string()));
+        assert!(
+            crate::thermal::conduction::TOO_MANY_CELLS.contains(&MAX_THERMAL_CELLS.to_string())
+        );
         assert!(check_iterations("n", MAX_ITERATIONS).is_ok());
         assert!(check_iterations("n", MAX_ITERATIONS + 1).is_err());
         assert_eq!(ELEMENT_LENGTH.max, LENGTH.max);

@@ -82,6 +82,10 @@ pub const DEFAULT_WIDTH: u32 = 900;
 pub const DEFAULT_HEIGHT: u32 = 600;
 /// Smallest width or height accepted \[px\]: below it labels cannot fit.
 pub const MIN_SIZE: u32 = 120;
+/// Largest width or height accepted \[px\], of a figure and of a grid of figures: a PNG is drawn
+/// at twice its size in memory (12 bytes per pixel, 805 MB at the limit), so that a typo cannot
+/// ask for more memory than a machine has.
+pub const MAX_SIZE: u32 = 8192;
 
 /// Scale of an axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -239,8 +243,8 @@ impl Figure {
         self
     }
 
-    /// Sets the image size in pixels (default 900 × 600; at least [`MIN_SIZE`] each, checked
-    /// when drawn). Fonts and lines scale with the size.
+    /// Sets the image size in pixels (default 900 × 600; from [`MIN_SIZE`] to [`MAX_SIZE`]
+    /// each, checked when drawn). Fonts and lines scale with the size.
     pub fn size(mut self, width: u32, height: u32) -> Self {
         self.width = width;
         self.height = height;
@@ -327,6 +331,13 @@ impl Figure {
                     field: format!("{what}: {field}"),
                     value: f64::from(v),
                     reason: "must be at least 120 px",
+                });
+            }
+            if v > MAX_SIZE {
+                return Err(Error::InvalidParameter {
+                    field: format!("{what}: {field}"),
+                    value: f64::from(v),
+                    reason: "must be at most 8192 px (plot::MAX_SIZE)",
                 });
             }
         }
@@ -418,12 +429,17 @@ pub fn save_grid(figures: &[Figure], columns: usize, stem: impl AsRef<Path>) -> 
         .map(|f| f.height)
         .max()
         .unwrap_or(DEFAULT_HEIGHT);
-    let too_big = |n: usize, cell: u32| u32::try_from(n).ok().and_then(|n| n.checked_mul(cell));
-    let (Some(w), Some(h)) = (too_big(columns, cell_w), too_big(rows, cell_h)) else {
+    let side = |n: usize, cell: u32| {
+        u32::try_from(n)
+            .ok()
+            .and_then(|n| n.checked_mul(cell))
+            .filter(|&side| side <= MAX_SIZE)
+    };
+    let (Some(w), Some(h)) = (side(columns, cell_w), side(rows, cell_h)) else {
         return Err(Error::InvalidParameter {
             field: "grid: image size [px]".to_string(),
             value: figures.len() as f64,
-            reason: "must fit in u32 pixels",
+            reason: "must be at most 8192 px (plot::MAX_SIZE) each way",
         });
     };
 
@@ -453,7 +469,11 @@ fn write_png(
 ) -> Result<()> {
     let z = PNG.zoom as usize;
     let (wz, hz) = (w as usize * z, h as usize * z);
-    let mut big = vec![255u8; wz * hz * 3];
+    // Sizes are at most MAX_SIZE (checked by the callers); the memory is asked for, not assumed.
+    let mut big = Vec::new();
+    big.try_reserve_exact(wz * hz * 3)
+        .map_err(|e| draw_error(path, e.to_string()))?;
+    big.resize(wz * hz * 3, 255u8);
     {
         let root =
             BitMapBackend::with_buffer(&mut big, (w * PNG.zoom, h * PNG.zoom)).into_drawing_area();

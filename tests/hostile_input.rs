@@ -548,3 +548,41 @@ fn the_limits_are_exported_with_their_documented_values() {
     assert!(limits::LENGTH.contains(0.05) && !limits::LENGTH.contains(1e9));
     assert_eq!(limits::MAX_ITERATIONS, 10_000);
 }
+
+/// A figure of 10⁵ × 10⁵ px asked for 120 GB of PNG buffer (an abort): refused before
+/// drawing, as is a grid beyond the same size.
+#[cfg(feature = "plot")]
+#[test]
+fn huge_figures_are_refused() {
+    use rotordyn::plot::{Figure, MAX_SIZE, Series, save_grid};
+    let figure =
+        || Figure::new("f", "x", "y").series(Series::line("s", vec![0.0, 1.0], vec![0.0, 1.0]));
+    let dir = std::env::temp_dir().join(format!("rotordyn-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let huge = figure().size(100_000, 100_000);
+    let e = huge.save_png(dir.join("huge.png")).unwrap_err();
+    assert!(e.to_string().contains(&MAX_SIZE.to_string()), "{e}");
+    assert!(huge.to_svg_string().is_err());
+    assert!(figure().size(MAX_SIZE, 200).to_svg_string().is_ok());
+    let many = vec![figure(); 10];
+    let e = save_grid(&many, 10, dir.join("grid")).unwrap_err();
+    assert!(e.to_string().contains("grid: image size"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A cell size a thousand times too small asked for 10¹⁰ grid cells (an allocation abort):
+/// refused with the cap.
+#[test]
+fn thermal_grids_beyond_the_cell_cap_are_refused() {
+    use rotordyn::thermal::{AxialSection, RotorGeometry, SteadyConduction, ThermalMaterial};
+    let geometry = RotorGeometry::new(vec![AxialSection::solid(0.0, 1.0, 0.05)]).unwrap();
+    let e = SteadyConduction::new(geometry, ThermalMaterial::paper_rotor())
+        .cell_size(1e-6, 1e-5)
+        .solve()
+        .unwrap_err();
+    assert!(
+        e.to_string()
+            .contains(&limits::MAX_THERMAL_CELLS.to_string()),
+        "{e}"
+    );
+}

@@ -466,7 +466,9 @@ impl SteadyConduction {
     }
 
     /// Largest cell sizes `dr`, `dz` \[m\]: every grid interval is split evenly into
-    /// `⌈length / size⌉` cells.
+    /// `⌈length / size⌉` cells, at most
+    /// [`MAX_THERMAL_CELLS`](crate::limits::MAX_THERMAL_CELLS) in all (checked by
+    /// [`SteadyConduction::solve`]).
     pub fn cell_size(mut self, dr: f64, dz: f64) -> Self {
         self.cell_size = (dr, dz);
         self
@@ -610,7 +612,15 @@ impl SteadyConduction {
         )?;
         let z = refine(z, start, end, self.cell_size.1, "thermal grid: axial cells")?;
         let (nr, nz) = (r.len() - 1, z.len() - 1);
-        let mut index = vec![NONE; nr * nz];
+        let total = nr.saturating_mul(nz);
+        if total > crate::limits::MAX_THERMAL_CELLS {
+            return Err(Error::InvalidParameter {
+                field: "thermal grid: cells (radial × axial)".into(),
+                value: total as f64,
+                reason: TOO_MANY_CELLS,
+            });
+        }
+        let mut index = vec![NONE; total];
         let mut cells = Vec::new();
         for j in 0..nz {
             let s = g.section_at(0.5 * (z[j] + z[j + 1]));
@@ -629,7 +639,9 @@ impl SteadyConduction {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for invalid inputs (negative or non-finite conductivity,
-    /// heat-transfer coefficient, cell size, …) or a boundary condition or network contact that
+    /// heat-transfer coefficient, cell size, …, more than
+    /// [`MAX_THERMAL_CELLS`](crate::limits::MAX_THERMAL_CELLS) cells) or a boundary condition or
+    /// network contact that
     /// matches no boundary face; the network's errors; [`Error::Singular`] if no heat path
     /// leads to a fixed temperature (all faces adiabatic and no prescribed temperature).
     pub fn solve(&self) -> Result<ThermalSolution> {
@@ -1049,6 +1061,11 @@ fn refine(mut p: Vec<f64>, lo: f64, hi: f64, h: f64, what: &str) -> Result<Vec<f
     }
     Ok(out)
 }
+
+/// The reason of the error for a grid of more than
+/// [`MAX_THERMAL_CELLS`](crate::limits::MAX_THERMAL_CELLS) cells (tested to name it).
+pub(crate) const TOO_MANY_CELLS: &str =
+    "must be at most 2000000 (limits::MAX_THERMAL_CELLS): increase the cell size";
 
 /// The structured grid: breakpoints, the cell of each (i, j) or [`NONE`], and the cells.
 #[derive(Debug, Clone)]
