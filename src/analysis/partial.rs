@@ -230,6 +230,9 @@ impl FreeMatrices {
         // A shift just off the mean, so that it is no eigenvalue to working precision.
         let mean = start.iter().map(|(l, _)| l).sum::<Complex64>() / start.len() as f64;
         let sigma = mean * (1.0 + 1e-9);
+        if !(sigma.re.is_finite() && sigma.im.is_finite()) {
+            return None; // no finite shift: nothing to factor (the caller reports the pair)
+        }
         let mut t: Vec<Triplet<usize, usize, Complex64>> = Vec::new();
         for (a, s) in [(k, one), (d, sigma), (&self.m, sigma * sigma)] {
             for j in 0..a.ncols() {
