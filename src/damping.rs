@@ -54,12 +54,13 @@ impl RayleighDamping {
     /// η, β from two (ω \[rad/s\], ξ \[-\]) pairs.
     ///
     /// # Errors
-    /// Non-finite or non-positive frequencies, equal frequencies, or non-finite ratios.
+    /// Non-finite or non-positive frequencies, equal frequencies, or ratios that are neither 0
+    /// nor of a magnitude within [`limits::DAMPING_RATIO`](crate::limits::DAMPING_RATIO).
     pub fn from_ratios(omega1: f64, xi1: f64, omega2: f64, xi2: f64) -> Result<Self> {
         positive("rayleigh damping: omega1", omega1)?;
         positive("rayleigh damping: omega2", omega2)?;
-        finite("rayleigh damping: xi1", xi1)?;
-        finite("rayleigh damping: xi2", xi2)?;
+        crate::limits::DAMPING_RATIO.check_magnitude("rayleigh damping: xi1", xi1)?;
+        crate::limits::DAMPING_RATIO.check_magnitude("rayleigh damping: xi2", xi2)?;
         if (omega2 - omega1).abs() <= 1e-9 * omega1.max(omega2) {
             return Err(Error::InvalidParameter {
                 field: "rayleigh damping: omega2".into(),

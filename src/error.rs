@@ -10,7 +10,9 @@ use thiserror::Error as ThisError;
 #[derive(Debug, Clone, PartialEq, ThisError)]
 #[non_exhaustive]
 pub enum Error {
-    /// A scalar input is non-finite or outside its admissible range.
+    /// A scalar input is non-finite or outside its admissible range (for a physical parameter,
+    /// its plausible range in [`limits`](crate::limits)). The message writes the value in
+    /// [`Compact`] form (`1e-300`, not three hundred digits).
     #[error("invalid {field} = {}: {reason}", Compact(*.value))]
     InvalidParameter {
         /// Which input, e.g. `"shaft section 2: outer_diameter"`.
@@ -75,6 +77,17 @@ pub enum Error {
         node: usize,
         /// Name of the DOF (`"x"`, `"y"`, `"z"`, `"theta_x"`, `"theta_y"`).
         dof: &'static str,
+    },
+    /// Two things that must agree in size do not: a load built for another rotor, a vector of
+    /// the wrong length.
+    #[error("size mismatch in {what}: {found} given, {expected} expected")]
+    SizeMismatch {
+        /// What is counted, e.g. `"harmonic response: DOFs of the unbalance load's rotor"`.
+        what: String,
+        /// The size expected: the model's (or the other operand's).
+        expected: usize,
+        /// The size given.
+        found: usize,
     },
     /// A model without any shaft element.
     #[error("the model has no shaft section")]
@@ -186,8 +199,14 @@ fn io_display(path: &str, message: &str) -> String {
 /// A number as error messages show it: as Rust writes it (`0.3`, `-5`, `200.0000001`) when
 /// that is short, 1e-4 ≤ |v| < 1e6 (and 0, NaN, ±inf), else in exponent form (`2e11`,
 /// `1e300`, `-1.7e308`, `1e-300`): never hundreds of digits.
+///
+/// ```
+/// use rotordyn::error::Compact;
+/// assert_eq!(Compact(1e300).to_string(), "1e300");
+/// assert_eq!(Compact(7850.0).to_string(), "7850");
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Compact(pub(crate) f64);
+pub struct Compact(pub f64);
 
 impl std::fmt::Display for Compact {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -229,6 +248,24 @@ pub(crate) fn non_negative(field: impl Into<String>, value: f64) -> Result<f64> 
     }
 }
 
+/// Checks that every number of a result is finite (the crate's contract: a result holds finite
+/// numbers or the call is an error): [`Error::Numerical`] naming `what` and the first offending
+/// entry (its index in `values`) otherwise.
+pub(crate) fn finite_results(
+    what: &'static str,
+    values: impl IntoIterator<Item = f64>,
+) -> Result<()> {
+    match values.into_iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        Some((i, v)) => Err(Error::Numerical {
+            what,
+            reason: format!(
+                "result entry {i} is {v}: the model or its loads are out of floating-point range"
+            ),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// Checks that `value` is finite.
 pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<f64> {
     if value.is_finite() {
@@ -239,5 +276,42 @@ pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<f64> {
             value,
             reason: "must be finite",
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_are_written_in_compact_form() {
+        for (v, text) in [
+            (0.1, "0.1"),
+            (-0.1, "-0.1"),
+            (7850.0, "7850"),
+            (1e9, "1e9"),
+            (1e-300, "1e-300"),
+            (2.5e-7, "2.5e-7"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(Compact(v).to_string(), text);
+        }
+        let e = positive("shaft segment 2: length", -0.1).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid shaft segment 2: length = -0.1: must be finite and > 0"
+        );
+    }
+
+    #[test]
+    fn non_finite_results_are_numerical_errors() {
+        assert_eq!(finite_results("x", [1.0, 2.0]), Ok(()));
+        let Err(Error::Numerical { what, reason }) = finite_results("x", [1.0, f64::INFINITY])
+        else {
+            panic!("accepted");
+        };
+        assert_eq!(what, "x");
+        assert!(reason.contains("entry 1 is inf"), "{reason}");
     }
 }

@@ -592,19 +592,15 @@ fn hostile_input_gets_the_documented_codes_and_messages() {
         2,
         "is too many (at most 100000)",
     );
-    // A result that is not finite is an analysis error naming its key, with nothing on
-    // stdout, never `null` (the spin speed is finite but absurd; should the library come to
-    // reject such speeds, its range error names the speed).
+    // An absurd spin speed is refused by the library's range, named, with nothing on stdout.
     let out = run(&["modal", jeffcott, "--speed", "-1.7e308"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(out.stdout.is_empty());
     assert!(
-        stderr.starts_with("rotordyn: modal analysis of"),
-        "{stderr}"
-    );
-    assert!(
-        stderr.contains("the result is not finite: modes[") || stderr.contains("speed"),
+        stderr.contains(
+            "modal analysis: speed = -1.7e308: must be 0 or of a magnitude in the plausible range"
+        ),
         "{stderr}"
     );
     // Reported problems of issue 12: the key of a constant bearing's coefficient, the key of

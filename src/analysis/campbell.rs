@@ -221,8 +221,9 @@ impl<'a> Campbell<'a> {
 
     /// Relative tolerance in Ω and cap on the modal solves per critical speed of the
     /// refinement (module docs; default [`CRITICAL_SPEED_TOLERANCE`] = 1e-10 and
-    /// [`CRITICAL_SPEED_ITERATIONS`] = 50). `max_iterations = 0` keeps the linear interpolation
-    /// between grid speeds.
+    /// [`CRITICAL_SPEED_ITERATIONS`] = 50; at most
+    /// [`MAX_ITERATIONS`](crate::limits::MAX_ITERATIONS)). `max_iterations = 0` keeps the
+    /// linear interpolation between grid speeds.
     pub fn refinement(mut self, tolerance: f64, max_iterations: usize) -> Self {
         self.tolerance = tolerance;
         self.max_iterations = max_iterations;
@@ -233,9 +234,10 @@ impl<'a> Campbell<'a> {
     ///
     /// # Errors
     /// [`Error::InvalidParameter`] for no speeds, speeds that are not finite and strictly
-    /// increasing, no branches, a non-finite order or a refinement tolerance that is not finite
-    /// and positive; errors of the modal analysis at any grid speed (not at the refinement's
-    /// trial speeds: module docs).
+    /// increasing, no branches, a non-finite order, a refinement tolerance that is not finite
+    /// and positive or more than [`MAX_ITERATIONS`](crate::limits::MAX_ITERATIONS) refinement
+    /// iterations; errors of the modal analysis at any grid speed (not at the refinement's
+    /// trial speeds: module docs); [`Error::Numerical`] for a result that is not finite.
     pub fn solve(&self) -> Result<CampbellDiagram> {
         if self.speeds.is_empty() || self.modes == 0 {
             return Err(Error::InvalidParameter {
@@ -245,7 +247,7 @@ impl<'a> Campbell<'a> {
             });
         }
         for (i, w) in self.speeds.iter().enumerate() {
-            finite(format!("campbell: speeds[{i}]"), *w)?;
+            crate::limits::SPEED.check_magnitude(format!("campbell: speeds[{i}]"), *w)?;
         }
         if let Some(w) = self.speeds.windows(2).find(|w| w[1] <= w[0]) {
             return Err(Error::InvalidParameter {
@@ -258,8 +260,10 @@ impl<'a> Campbell<'a> {
             finite("campbell: orders", *o)?;
         }
         positive("campbell: refinement tolerance", self.tolerance)?;
+        crate::limits::check_iterations("campbell: refinement iterations", self.max_iterations)?;
         // Extra candidate modes so that a branch can be followed past a crossing.
-        let prepared = self.modal.clone().modes(2 * self.modes + 4).prepare()?;
+        let candidates = self.modes.saturating_mul(2).saturating_add(4);
+        let prepared = self.modal.clone().modes(candidates).prepare()?;
         let solutions = map_all(&self.speeds, |&w| prepared.solve_at(w))
             .into_iter()
             .collect::<Result<Vec<_>>>()?;
@@ -276,6 +280,17 @@ impl<'a> Campbell<'a> {
             .collect();
         let stable: Vec<bool> = solutions.iter().map(|s| s.stability.stable).collect();
         let stability_threshold = threshold(&self.speeds, &max_real_part, &stable);
+        let crossings = critical_speeds
+            .iter()
+            .flat_map(|c| [c.speed, c.frequency, c.whirl_ratio, c.accuracy]);
+        crate::error::finite_results(
+            "campbell diagram",
+            max_real_part
+                .iter()
+                .copied()
+                .chain(crossings)
+                .chain(stability_threshold),
+        )?;
         Ok(CampbellDiagram {
             speeds: self.speeds.clone(),
             branches,

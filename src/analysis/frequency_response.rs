@@ -23,7 +23,7 @@
 //! about −z) the names keep this meaning about +z.
 
 use super::harmonic::HarmonicResponse;
-use crate::error::{Error, Result, finite};
+use crate::error::{Error, Result};
 use crate::model::{Dof, GlobalMatrix, Rotor};
 use num_complex::Complex64;
 
@@ -177,7 +177,8 @@ impl Receptance {
         self.outputs
             .iter()
             .position(|&o| o == (node, dof))
-            .map(|k| self.values[k].as_slice())
+            .and_then(|k| self.values.get(k))
+            .map(Vec::as_slice)
             .ok_or(Error::InvalidParameter {
                 field: format!("receptance: output DOF {} of node {node}", dof.name()),
                 value: node as f64,
@@ -211,7 +212,7 @@ impl<'a> FrequencyResponse<'a> {
     /// A non-finite speed; allocation failure of the sparse matrices.
     pub fn new(rotor: &'a Rotor, speed: f64) -> Result<Self> {
         Ok(Self {
-            speed: finite("frequency response: speed", speed)?,
+            speed: crate::limits::SPEED.check_magnitude("frequency response: speed", speed)?,
             harmonic: HarmonicResponse::new(rotor)?,
         })
     }

@@ -169,7 +169,7 @@ impl<'a> HarmonicResponse<'a> {
     /// # Errors
     /// As [`HarmonicResponse::solve_at`] (not the load checks).
     pub(super) fn solve_free(&mut self, speed: f64, frequency: f64, x: &mut [c64]) -> Result<()> {
-        finite("harmonic response: speed", speed)?;
+        crate::limits::SPEED.check_magnitude("harmonic response: speed", speed)?;
         finite("harmonic response: frequency", frequency)?;
         let singular = || Error::Singular {
             what: "dynamic stiffness of the harmonic response",
@@ -227,9 +227,11 @@ impl<'a> HarmonicResponse<'a> {
     /// The steady response to an unbalance at spin `speed` \[rad/s\].
     ///
     /// # Errors
-    /// As [`HarmonicResponse::solve`].
+    /// [`Error::SizeMismatch`] for an unbalance load built for a rotor of another size; as
+    /// [`HarmonicResponse::solve`].
     pub fn unbalance(&mut self, unbalance: &UnbalanceLoad, speed: f64) -> Result<Vec<Complex64>> {
-        let f = unbalance.amplitudes(self.rotor.n_dofs(), speed);
+        unbalance.check_rotor("harmonic response", self.rotor.n_dofs())?;
+        let f = unbalance.amplitudes(self.rotor.n_dofs(), speed)?;
         self.solve(speed, &f)
     }
 

@@ -70,8 +70,10 @@
 //!
 //! **Frequency-dependent supports** (errata E6) follow a [`SupportPolicy`].
 
-use super::system::{FreeMatrices, SupportEvaluation, SupportTerms, dense_memory, support_terms};
-use crate::error::{Error, Result, finite, positive};
+use super::system::{
+    FreeMatrices, SupportEvaluation, SupportTerms, check_memory, dense_memory, support_terms,
+};
+use crate::error::{Error, Result, positive};
 use crate::model::{DOF_PER_NODE, Dof, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use faer::Mat;
 use num_complex::Complex64;
@@ -266,6 +268,34 @@ pub struct ModalSolution {
     pub stability: Stability,
 }
 
+impl ModalSolution {
+    /// Every number of the solution (the contract of [`crate::limits`]: all finite).
+    fn numbers(&self) -> impl Iterator<Item = f64> + '_ {
+        let mode = |m: &'_ Mode| {
+            let complex = |c: &Complex64| [c.re, c.im];
+            complex(&m.eigenvalue)
+                .into_iter()
+                .chain([
+                    m.damped_frequency,
+                    m.natural_frequency,
+                    m.damping_ratio,
+                    m.log_dec,
+                    m.whirl_ratio,
+                    m.residual,
+                ])
+                .chain(m.support_frequency)
+                .chain(m.node_whirl_ratios.iter().copied())
+                .chain(m.shape.iter().flat_map(complex))
+                .collect::<Vec<f64>>()
+        };
+        let s = &self.stability;
+        [self.speed, s.max_real_part, s.residual]
+            .into_iter()
+            .chain(self.overdamped.iter().copied())
+            .chain(self.modes.iter().chain(&self.heavily_damped).flat_map(mode))
+    }
+}
+
 /// Damped, gyroscopic modal analysis of a rotor.
 ///
 /// ```
@@ -357,7 +387,7 @@ impl<'a> Modal<'a> {
     }
 
     /// Relative tolerance and iteration limit of the mode-frequency iteration (default 1e-8,
-    /// 100).
+    /// 100; at most [`MAX_ITERATIONS`](crate::limits::MAX_ITERATIONS)).
     pub fn iteration(mut self, tolerance: f64, max_iterations: usize) -> Self {
         self.tolerance = tolerance;
         self.max_iterations = max_iterations;
@@ -414,12 +444,14 @@ impl<'a> Modal<'a> {
     /// Prepares the structural matrices once, for solves at many speeds.
     ///
     /// # Errors
-    /// Invalid settings, [`Error::TooLarge`] for a dense solve beyond the memory limit, or a
-    /// mass matrix that is not positive definite.
+    /// Invalid settings (among them more than
+    /// [`MAX_ITERATIONS`](crate::limits::MAX_ITERATIONS) iterations), [`Error::TooLarge`] for
+    /// a dense solve beyond the memory limit, or a mass matrix that is not positive definite.
     pub fn prepare(&self) -> Result<PreparedModal<'a>> {
-        finite("modal analysis: speed", self.speed)?;
+        crate::limits::SPEED.check_magnitude("modal analysis: speed", self.speed)?;
         positive("modal analysis: start_frequency", self.start_frequency)?;
         positive("modal analysis: tolerance", self.tolerance)?;
+        crate::limits::check_iterations("modal analysis: max_iterations", self.max_iterations)?;
         positive("modal analysis: memory_limit", self.memory_limit)?;
         if !(self.max_damping_ratio > 0.0 && self.max_damping_ratio <= 1.0) {
             return Err(Error::InvalidParameter {
@@ -438,16 +470,13 @@ impl<'a> Modal<'a> {
         let matrices = FreeMatrices::new(self.rotor, self.damping)?;
         let solver = self.resolved_solver();
         if solver == EigenSolver::Dense {
-            let bytes = dense_memory(matrices.n(), self.support_states());
-            if bytes > self.memory_limit {
-                return Err(Error::TooLarge {
-                    what: "dense modal solver",
-                    size: matrices.n(),
-                    bytes,
-                    limit: self.memory_limit,
-                    hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
-                });
-            }
+            check_memory(
+                "dense modal solver",
+                matrices.n(),
+                dense_memory(matrices.n(), self.support_states()),
+                self.memory_limit,
+                "use EigenSolver::Auto or ShiftInvert for the lowest modes",
+            )?;
         }
         Ok(PreparedModal {
             rotor: self.rotor,
@@ -576,7 +605,7 @@ impl PreparedModal<'_> {
     /// # Errors
     /// As [`Modal::solve`].
     pub fn solve_at(&self, speed: f64) -> Result<ModalSolution> {
-        finite("modal analysis: speed", speed)?;
+        crate::limits::SPEED.check_magnitude("modal analysis: speed", speed)?;
         let cfg = &self.config;
         let exact = cfg.policy == SupportPolicy::Exact;
         let dynamic = |s: &SupportAt| exact && s.support.dynamics().is_some();
@@ -642,7 +671,7 @@ impl PreparedModal<'_> {
             .enumerate()
             .min_by(|a, b| a.1.damping_ratio.total_cmp(&b.1.damping_ratio))
             .map(|(i, _)| i);
-        Ok(ModalSolution {
+        let solution = ModalSolution {
             speed,
             modes,
             heavily_damped,
@@ -656,7 +685,9 @@ impl PreparedModal<'_> {
                 residual: verdict.residual,
                 reliable: verdict.residual <= RESIDUAL_TOLERANCE,
             },
-        })
+        };
+        crate::error::finite_results("modal analysis", solution.numbers())?;
+        Ok(solution)
     }
 
     /// The `wanted` lowest modes with ζ ≤ the limit, the heavily damped pairs and the real
@@ -777,6 +808,7 @@ impl PreparedModal<'_> {
         let matrices = &self.matrices;
         if self.solver == EigenSolver::Dense {
             let system = matrices.all_eigenpairs(speed, terms)?;
+            check_eigenvalues(&system.values)?;
             return Ok(Eigenpairs {
                 values: system.values,
                 vectors: system.shapes,
@@ -785,6 +817,7 @@ impl PreparedModal<'_> {
             });
         }
         let system = matrices.lowest(speed, terms, count, self.config.memory_limit)?;
+        check_eigenvalues(&system.values)?;
         let complete = system.values.len() == 2 * matrices.n() + terms.n_states();
         Ok(Eigenpairs {
             values: system.values,
@@ -849,6 +882,15 @@ impl PreparedModal<'_> {
             shape,
         }
     }
+}
+
+/// [`Error::Numerical`] unless every eigenvalue is finite (an eigenvalue of the shift-inverted
+/// operator that is 0 to working precision is an infinite λ: a model out of range).
+fn check_eigenvalues(values: &[Complex64]) -> Result<()> {
+    crate::error::finite_results(
+        "modal eigenvalues",
+        values.iter().flat_map(|v| [v.re, v.im]),
+    )
 }
 
 /// Scales a shape so that its largest lateral translation is 1.

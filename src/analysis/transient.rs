@@ -33,7 +33,7 @@
 
 use super::statics::{StaticSupportModel, Statics};
 use super::system::{SupportEvaluation, support_terms};
-use crate::error::{Error, Result, finite, non_negative, positive};
+use crate::error::{Error, Result, non_negative, positive};
 use crate::integrate::{HarmonicLoad, Load, Newmark, NewmarkState, NoHook};
 use crate::integrate::{Trapezoidal, TrapezoidalState};
 use crate::load::{ThermalLoad, UnbalanceLoad};
@@ -178,8 +178,12 @@ impl TimeHistory {
             Dof::ThetaY => &self.theta_y,
             Dof::Z => return Err(not_recorded("axial motion is not integrated")),
         };
-        history.get(k).map(Vec::as_slice).ok_or_else(|| {
-            not_recorded("rotations are recorded only with TimeResponse::record_rotations(true)")
+        history.get(k).map(Vec::as_slice).ok_or_else(|| match dof {
+            Dof::ThetaX | Dof::ThetaY => not_recorded(
+                "rotations are recorded only with TimeResponse::record_rotations(true)",
+            ),
+            // A history edited to fewer x or y entries than nodes.
+            _ => not_recorded("has no history for this node"),
         })
     }
 
@@ -188,8 +192,7 @@ impl TimeHistory {
     /// # Errors
     /// As [`TimeHistory::samples`] and [`Orbit::from_samples`].
     pub fn orbit(&self, node: usize) -> Result<Orbit> {
-        let k = self.index(node)?;
-        Orbit::from_samples(&self.x[k], &self.y[k])
+        Orbit::from_samples(self.samples(node, Dof::X)?, self.samples(node, Dof::Y)?)
     }
 
     /// The amplitude spectrum of `dof` (x or y) at `node` about its mean
@@ -388,7 +391,7 @@ impl<'a> TimeResponse<'a> {
     /// As [`TimeResponse::run`].
     pub fn run_with_load<L: Load>(&self, extra: Option<L>) -> Result<TimeHistory> {
         let rotor = self.rotor;
-        let speed = finite("time response: speed", self.speed)?;
+        let speed = crate::limits::SPEED.check_magnitude("time response: speed", self.speed)?;
         positive("time response: |speed|", speed.abs())?;
         let dt = self.step_size()?;
         positive("time response: revolutions", self.revolutions)?;
@@ -428,7 +431,7 @@ impl<'a> TimeResponse<'a> {
             rotor.check_global_matrix("damping matrix", c)?;
         }
 
-        let (static_load, harmonic) = self.loads();
+        let (static_load, harmonic) = self.loads()?;
         let q_s = self.static_part(static_load)?;
         let free = rotor.free_lateral_dofs();
         // Output: the free index of every recorded DOF of every node, node by node; a
@@ -532,6 +535,14 @@ impl<'a> TimeResponse<'a> {
         let samples = x.first().map_or(0, Vec::len);
         let start = discard.div_ceil(self.decimation) * self.decimation;
         let interval = dt * self.decimation as f64;
+        let recorded = [&x, &y, &theta_x, &theta_y].into_iter().flatten().flatten();
+        crate::error::finite_results(
+            "time response",
+            recorded
+                .copied()
+                .chain(static_displacement.iter().flatten().copied())
+                .chain(static_rotation.iter().flatten().copied()),
+        )?;
         Ok(TimeHistory {
             speed,
             sample_interval: interval,
@@ -585,21 +596,25 @@ impl<'a> TimeResponse<'a> {
     }
 
     /// The static load (global) and the 1X complex amplitudes (global) of the built-in loads.
-    fn loads(&self) -> (Vec<f64>, Vec<Complex64>) {
+    fn loads(&self) -> Result<(Vec<f64>, Vec<Complex64>)> {
         let rotor = self.rotor;
         let mut harmonic = match &self.unbalance {
-            Some(u) => u.amplitudes(rotor.n_dofs(), self.speed),
+            Some(u) => {
+                u.check_rotor("time response", rotor.n_dofs())?;
+                u.amplitudes(rotor.n_dofs(), self.speed)?
+            }
             None => vec![Complex64::new(0.0, 0.0); rotor.n_dofs()],
         };
         let mut static_load = vec![0.0; rotor.n_dofs()];
         if let Some(t) = &self.thermal {
-            let (s, h) = t.static_and_harmonic(rotor);
+            t.check_rotor("time response", rotor)?;
+            let (s, h) = t.static_and_harmonic(rotor)?;
             static_load = s;
             for (a, b) in harmonic.iter_mut().zip(h) {
                 *a += b;
             }
         }
-        (static_load, harmonic)
+        Ok((static_load, harmonic))
     }
 
     /// The static part `q_s` (global numbering) under gravity and the static thermal load.

@@ -11,7 +11,7 @@
 //! Section 2.4.
 
 use super::modal::{AUTO_DENSE_LIMIT, DEFAULT_MEMORY_LIMIT, EigenSolver};
-use super::system::FreeMatrices;
+use super::system::{FreeMatrices, check_memory};
 use crate::error::{Error, Result, non_negative, positive};
 use crate::model::dof::sparse_from_triplets;
 use crate::model::{DofSelection, GlobalMatrix, Rotor};
@@ -102,7 +102,8 @@ impl<'a> UndampedModal<'a> {
     ///
     /// # Errors
     /// A support error at the chosen frequency, a mass matrix that is not positive definite,
-    /// [`Error::TooLarge`] beyond the memory limit, or an eigensolver failure.
+    /// [`Error::TooLarge`] beyond the memory limit, or an eigensolver failure, including
+    /// [`Error::Numerical`] for a frequency or shape that is not finite.
     pub fn solve(&self) -> Result<Vec<UndampedMode>> {
         let rotor = self.rotor;
         non_negative(
@@ -126,16 +127,13 @@ impl<'a> UndampedModal<'a> {
             EigenSolver::ShiftInvert => false,
         };
         let (values, vectors) = if dense {
-            let bytes = 8.0 * 6.0 * (n as f64).powi(2) + 16.0 * (n as f64).powi(2);
-            if bytes > self.memory_limit {
-                return Err(Error::TooLarge {
-                    what: "dense undamped modal solver",
-                    size: n,
-                    bytes,
-                    limit: self.memory_limit,
-                    hint: "use EigenSolver::Auto or ShiftInvert for the lowest modes",
-                });
-            }
+            check_memory(
+                "dense undamped modal solver",
+                n,
+                8.0 * 6.0 * (n as f64).powi(2) + 16.0 * (n as f64).powi(2),
+                self.memory_limit,
+                "use EigenSolver::Auto or ShiftInvert for the lowest modes",
+            )?;
             matrices.undamped(&k, None, self.memory_limit)?
         } else {
             matrices.undamped(&k, Some(self.modes.min(n)), self.memory_limit)?
@@ -143,7 +141,7 @@ impl<'a> UndampedModal<'a> {
         let mut order: Vec<usize> = (0..values.len()).collect();
         order.sort_by(|&x, &y| values[x].total_cmp(&values[y]));
         order.truncate(self.modes);
-        Ok(order
+        let modes: Vec<UndampedMode> = order
             .into_iter()
             .map(|j| {
                 let w2 = values[j];
@@ -169,7 +167,14 @@ impl<'a> UndampedModal<'a> {
                     shape: matrices.free.expand_vector(&local, rotor.n_dofs()),
                 }
             })
-            .collect())
+            .collect();
+        let numbers = modes.iter().flat_map(|m| {
+            [m.omega_squared, m.natural_frequency]
+                .into_iter()
+                .chain(m.shape.iter().copied())
+        });
+        crate::error::finite_results("undamped modal analysis", numbers)?;
+        Ok(modes)
     }
 
     /// The symmetric part of K + K_s(ω) on the free lateral DOFs.

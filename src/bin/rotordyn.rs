@@ -21,6 +21,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use num_complex::Complex64;
+use rotordyn::error::Compact;
 use rotordyn::post::{Ellipse, Orbit, Peak, Spectrum, Window};
 use rotordyn::{
     Campbell, CampbellDiagram, Dof, EigenSolver, HarmonicResponse, Modal, ModalSolution, ModelFile,
@@ -28,7 +29,6 @@ use rotordyn::{
     SupportDynamics, SupportPolicy, TimeHistory, TimeResponse, TransientStart, UnbalanceLoad,
 };
 use serde::Serialize;
-use std::fmt;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -298,22 +298,6 @@ fn mode_count(text: &str) -> Result<usize, String> {
         return Err(format!("`{text}` is too many (at most {MAX_MODES})"));
     }
     Ok(n)
-}
-
-/// A number as messages show it: as Rust writes it when that is short (1e-4 ≤ |v| < 1e6, 0,
-/// NaN, ±inf), else in exponent form (`1.7e308`): never hundreds of digits. The library's
-/// messages write numbers the same way.
-struct Compact(f64);
-
-impl fmt::Display for Compact {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let v = self.0;
-        if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&v.abs()) {
-            write!(f, "{v}")
-        } else {
-            write!(f, "{v:e}")
-        }
-    }
 }
 
 /// `message` with every number written with more than 20 digits (a huge or tiny `f64` that a
