@@ -67,7 +67,10 @@ impl Controller {
                 kic: 30.0,
                 kd: 2e-3,
                 derivative_filter_time_constant: 1e-4,
-                ..ControllerBuilder::default()
+                // not in Table 1: errata E7
+                amplifier_time_constant: 1e-4,
+                delay_time: 1e-4,
+                delay_coefficient: 0.25,
             },
         }
     }
