@@ -10,7 +10,7 @@ use rotordyn::support::magnetic::{Actuator, Controller, MagneticBearing};
 use rotordyn::thermal::SectionField;
 use rotordyn::{
     Campbell, CoefficientTable, Disk, EigenSolver, Error, HarmonicResponse, LinearBearing,
-    Material, Modal, ModelFile, NodalLoad, Rotor, RotorBuilder, ShaftSegment, ShearProperty,
+    Material, Modal, NodalLoad, Rotor, RotorBuilder, ShaftSegment, ShearProperty,
     Statics, SupportCoefficients, TemperatureTable, ThermalLoad, ThermalMoment, TimeResponse,
     Unbalance, UnbalanceLoad,
 };
@@ -152,6 +152,7 @@ fn loads_of_another_rotor_are_size_errors() {
 /// 10⁹ elements aborted the process in an allocation: the builder has the model files' cap.
 #[test]
 fn a_billion_elements_is_an_error_not_an_abort() {
+    #[cfg(feature = "serde")]
     assert_eq!(rotordyn::model_file::MAX_ELEMENTS, MAX_ELEMENTS);
     let steel = Material::paper_steel();
     for elements in [1_000_000_000, usize::MAX, MAX_ELEMENTS + 1] {
@@ -372,6 +373,7 @@ fn orbits_do_not_overflow() {
 
 /// `outer_diameter = 1e9` on line 52 of overhung_rotor.toml made `rotordyn modal` spin in
 /// faer's Schur iteration: now the model file is refused at that line, at once.
+#[cfg(feature = "serde")]
 #[test]
 fn a_diameter_of_1e9_m_is_refused_at_its_line() {
     let text = std::fs::read_to_string("examples/models/overhung_rotor.toml").unwrap();
@@ -379,7 +381,7 @@ fn a_diameter_of_1e9_m_is_refused_at_its_line() {
     assert_eq!(lines[51], "outer_diameter = 0.03");
     let hostile = text.replacen("outer_diameter = 0.03", "outer_diameter = 1e9", 1);
     let result = within_20_s(move || {
-        ModelFile::from_toml_str(&hostile)
+        rotordyn::ModelFile::from_toml_str(&hostile)
             .and_then(|file| file.build())
             .and_then(|rotor| Modal::new(&rotor).speed(1000.0).solve().map(|_| ()))
     });
