@@ -219,6 +219,36 @@ impl std::fmt::Display for Compact {
     }
 }
 
+/// `message` with every number written with more than 20 digits (a huge or tiny `f64` that a
+/// message wrote as Rust's `{}` does: 1e300 with 301 digits) written as [`Compact`] instead.
+///
+/// ```
+/// use rotordyn::error::compact_numbers;
+/// let huge = format!("poisson_ratio = {}", 1e300);
+/// assert_eq!(compact_numbers(&huge), "poisson_ratio = 1e300");
+/// assert_eq!(compact_numbers("node 12 at 0.25 m"), "node 12 at 0.25 m");
+/// ```
+pub fn compact_numbers(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
+        out.push_str(&rest[..start]);
+        let number = &rest[start..];
+        let len = number
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(number.len());
+        let (number, after) = number.split_at(len);
+        let digits = number.chars().filter(char::is_ascii_digit).count();
+        match number.parse::<f64>() {
+            Ok(v) if digits > 20 => out.push_str(&Compact(v).to_string()),
+            _ => out.push_str(number),
+        }
+        rest = after;
+    }
+    out.push_str(rest);
+    out
+}
+
 /// Result alias with [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
 

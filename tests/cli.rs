@@ -1,7 +1,7 @@
 //! The command-line runner `rotordyn` (feature `cli`): its JSON on the shipped model files
 //! against closed forms, the documented keys, and its errors (docs/cli.md).
 
-use crate::common::rel;
+use crate::common::{assert_compact_numbers, rel};
 use num_complex::Complex64;
 use rotordyn::post::{Ellipse, Orbit, Spectrum, Window};
 use rotordyn::{
@@ -530,17 +530,6 @@ fn bad_input_is_reported_on_stderr_with_a_non_zero_exit_code() {
     );
     assert_fails(&["dynamic", jeffcott], 2, "dynamic");
     assert_fails(&[], 2, "Usage");
-}
-
-/// Asserts that no run of digits in `text` is longer than 20: numbers are written compactly.
-#[track_caller]
-fn assert_compact_numbers(text: &str) {
-    let longest = text
-        .split(|c: char| !c.is_ascii_digit())
-        .map(str::len)
-        .max()
-        .unwrap_or(0);
-    assert!(longest <= 20, "a number of {longest} digits in {text:?}");
 }
 
 #[test]

@@ -149,3 +149,15 @@ pub fn all_eigenvalues(sol: &rotordyn::ModalSolution) -> Vec<num_complex::Comple
         .map(|&r| num_complex::Complex64::new(r, 0.0));
     sol.modes.iter().map(|m| m.eigenvalue).chain(real).collect()
 }
+
+/// Asserts that no run of digits in `text` is longer than 20: numbers are written compactly.
+#[cfg(feature = "serde")]
+#[track_caller]
+pub fn assert_compact_numbers(text: &str) {
+    let longest = text
+        .split(|c: char| !c.is_ascii_digit())
+        .map(str::len)
+        .max()
+        .unwrap_or(0);
+    assert!(longest <= 20, "a number of {longest} digits in {text:?}");
+}

@@ -10,9 +10,9 @@ use rotordyn::support::magnetic::{Actuator, Controller, MagneticBearing};
 use rotordyn::thermal::SectionField;
 use rotordyn::{
     Campbell, CoefficientTable, Disk, EigenSolver, Error, HarmonicResponse, LinearBearing,
-    Material, Modal, NodalLoad, Rotor, RotorBuilder, ShaftSegment, ShearProperty,
-    Statics, SupportCoefficients, TemperatureTable, ThermalLoad, ThermalMoment, TimeResponse,
-    Unbalance, UnbalanceLoad,
+    Material, Modal, NodalLoad, Rotor, RotorBuilder, ShaftSegment, ShearProperty, Statics,
+    SupportCoefficients, TemperatureTable, ThermalLoad, ThermalMoment, TimeResponse, Unbalance,
+    UnbalanceLoad,
 };
 use std::time::Duration;
 

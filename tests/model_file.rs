@@ -1,7 +1,7 @@
 //! Model files (feature `serde`): the shipped files load, build and mean what they say; the
 //! paper file is the paper rotor; files round-trip; every error names its line.
 
-use crate::common::assert_rel;
+use crate::common::{assert_compact_numbers, assert_rel};
 use proptest::prelude::*;
 use rotordyn::model_file::{
     DampingBasis, DiskEntry, MAX_ELEMENTS, MaterialEntry, RayleighDampingEntry, ShaftEntry,
@@ -1859,17 +1859,6 @@ proptest! {
         let text = format!("{VALID}\n{}\n{extra}{key} = {value}\n", header[section]);
         read_anything(&text);
     }
-}
-
-/// Asserts that no run of digits in `text` is longer than 20: numbers are written compactly.
-#[track_caller]
-fn assert_compact_numbers(text: &str) {
-    let longest = text
-        .split(|c: char| !c.is_ascii_digit())
-        .map(str::len)
-        .max()
-        .unwrap_or(0);
-    assert!(longest <= 20, "a number of {longest} digits in {text:?}");
 }
 
 #[test]

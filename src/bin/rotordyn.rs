@@ -21,7 +21,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use num_complex::Complex64;
-use rotordyn::error::Compact;
+use rotordyn::error::{Compact, compact_numbers};
 use rotordyn::post::{Ellipse, Orbit, Peak, Spectrum, Window};
 use rotordyn::{
     Campbell, CampbellDiagram, Dof, EigenSolver, HarmonicResponse, Modal, ModalSolution, ModelFile,
@@ -298,29 +298,6 @@ fn mode_count(text: &str) -> Result<usize, String> {
         return Err(format!("`{text}` is too many (at most {MAX_MODES})"));
     }
     Ok(n)
-}
-
-/// `message` with every number written with more than 20 digits (a huge or tiny `f64` that a
-/// message wrote as Rust's `{}` does: 1e300 with 301 digits) written as [`Compact`] instead.
-fn compact_numbers(message: &str) -> String {
-    let mut out = String::with_capacity(message.len());
-    let mut rest = message;
-    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
-        out.push_str(&rest[..start]);
-        let number = &rest[start..];
-        let len = number
-            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
-            .unwrap_or(number.len());
-        let (number, after) = number.split_at(len);
-        let digits = number.chars().filter(char::is_ascii_digit).count();
-        match number.parse::<f64>() {
-            Ok(v) if digits > 20 => out.push_str(&Compact(v).to_string()),
-            _ => out.push_str(number),
-        }
-        rest = after;
-    }
-    out.push_str(rest);
-    out
 }
 
 /// The speeds of a `--speeds` range [rad/s].

@@ -1,7 +1,7 @@
 //! Where things are in a model file: key paths, their line and column in the text, and the
 //! errors that carry them.
 
-use crate::error::{Compact, Error};
+use crate::error::{Compact, Error, compact_numbers};
 use std::borrow::Cow;
 use std::fmt;
 use std::ops::Range;
@@ -230,29 +230,6 @@ impl FileError {
             message: format!("{path}: {}", compact_numbers(&self.message)),
         }
     }
-}
-
-/// `message` with every number written with more than 20 digits (a huge or tiny `f64` that a
-/// message wrote as Rust's `{}` does: 1e300 with 301 digits) written compactly instead.
-pub(super) fn compact_numbers(message: &str) -> String {
-    let mut out = String::with_capacity(message.len());
-    let mut rest = message;
-    while let Some(start) = rest.find(|c: char| c.is_ascii_digit()) {
-        out.push_str(&rest[..start]);
-        let number = &rest[start..];
-        let len = number
-            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
-            .unwrap_or(number.len());
-        let (number, after) = number.split_at(len);
-        let digits = number.chars().filter(char::is_ascii_digit).count();
-        match number.parse::<f64>() {
-            Ok(v) if digits > 20 => out.push_str(&Compact(v).to_string()),
-            _ => out.push_str(number),
-        }
-        rest = after;
-    }
-    out.push_str(rest);
-    out
 }
 
 /// The first number in `value` (at `path`), in file order, that is not finite, with its path
