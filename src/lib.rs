@@ -41,6 +41,8 @@
 //! | [`limits::CURRENT`] | 1e-6 … 1e5 A | bias current |
 //! | [`limits::GAIN`] | 1e-12 … 1e12 (SI) | P1, P2, P3; kp, kic, kd (or 0) |
 //! | [`limits::TIME_CONSTANT`] | 1e-12 … 1e3 s | b, T0, Ts, a·Ts (or 0) |
+//! | [`limits::DAMPING_RATIO`] | 0 or \|ζ\| in 1e-12 … 1e3 | Rayleigh damping ratios |
+//! | [`limits::SPEED`] | 0 or \|Ω\| in 1e-9 … 1e8 rad/s | spin speed of every analysis |
 //!
 //! **Sizes and runs.** A rotor has at most [`limits::MAX_ELEMENTS`] = 100 000 shaft elements
 //! (builder and model files alike); an iterative analysis at most [`limits::MAX_ITERATIONS`]
