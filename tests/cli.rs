@@ -558,12 +558,13 @@ fn hostile_input_gets_the_documented_codes_and_messages() {
     for (speeds, why) in [
         (
             "-1.7e308:1.7e308:3",
-            "the range -1.7e308 to 1.7e308 is too wide",
+            "START -1.7e308 rad/s is outside the plausible spin speeds",
         ),
         (
             "1.7e308:-1.7e308:3",
-            "START (1.7e308) must be less than STOP (-1.7e308)",
+            "START 1.7e308 rad/s is outside the plausible spin speeds",
         ),
+        ("2e3:1e3:3", "START (2000) must be less than STOP (1000)"),
     ] {
         let args = ["campbell", jeffcott, "--speeds", speeds];
         assert_fails(&args, 2, why);
@@ -581,18 +582,22 @@ fn hostile_input_gets_the_documented_codes_and_messages() {
         2,
         "is too many (at most 100000)",
     );
-    // An absurd spin speed is refused by the library's range, named, with nothing on stdout.
+    // An absurd spin speed is an input error (exit 2), named, with nothing on stdout; the
+    // library refuses it too (limits::SPEED).
     let out = run(&["modal", jeffcott, "--speed", "-1.7e308"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(out.stdout.is_empty());
     assert!(
-        stderr.contains(
-            "modal analysis: speed = -1.7e308: must be 0 or of a magnitude in the plausible range"
-        ),
+        stderr.contains("-1.7e308 rad/s is outside the plausible spin speeds"),
         "{stderr}"
     );
-    // Reported problems of issue 12: the key of a constant bearing's coefficient, the key of
+    assert!(matches!(
+        rotordyn::Modal::new(&ModelFile::from_path(jeffcott).unwrap().build().unwrap())
+            .speed(-1.7e308)
+            .solve(),
+        Err(rotordyn::Error::InvalidParameter { .. })
+    )); // Reported problems of issue 12: the key of a constant bearing's coefficient, the key of
     // a type error.
     let kxx = TempModel::new(
         "kxx-nan",

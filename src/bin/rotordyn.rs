@@ -22,6 +22,7 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use num_complex::Complex64;
 use rotordyn::error::{Compact, compact_numbers};
+use rotordyn::limits;
 use rotordyn::post::{Ellipse, Orbit, Peak, Spectrum, Window};
 use rotordyn::{
     Campbell, CampbellDiagram, Dof, EigenSolver, HarmonicResponse, Modal, ModalSolution, ModelFile,
@@ -74,7 +75,7 @@ enum Command {
         /// The model file (TOML).
         model: PathBuf,
         /// Spin speed [rad/s] (negative: about -z).
-        #[arg(long, value_name = "W", value_parser = finite_number, allow_hyphen_values = true)]
+        #[arg(long, value_name = "W", value_parser = spin_speed, allow_hyphen_values = true)]
         speed: f64,
         /// Number of lowest oscillatory modes to report.
         #[arg(long, value_name = "N", default_value_t = 12, value_parser = mode_count)]
@@ -133,7 +134,7 @@ struct TransientArgs {
     /// The model file (TOML).
     model: PathBuf,
     /// Spin speed [rad/s] (negative: about -z), not 0.
-    #[arg(long, value_name = "W", value_parser = finite_number, allow_hyphen_values = true)]
+    #[arg(long, value_name = "W", value_parser = spin_speed, allow_hyphen_values = true)]
     speed: f64,
     /// Duration in revolutions of the spin (> 0).
     #[arg(long, value_name = "N", value_parser = positive_number, allow_hyphen_values = true)]
@@ -266,6 +267,20 @@ fn finite_number(text: &str) -> Result<f64, String> {
     }
 }
 
+/// A spin speed [rad/s]: finite and 0 or of a magnitude within `limits::SPEED`, the range
+/// every analysis of the library accepts.
+fn spin_speed(text: &str) -> Result<f64, String> {
+    let value = finite_number(text)?;
+    if value == 0.0 || limits::SPEED.contains(value.abs()) {
+        Ok(value)
+    } else {
+        Err(format!(
+            "{} rad/s is outside the plausible spin speeds (0 or |W| in [1e-9, 1e8] rad/s)",
+            Compact(value)
+        ))
+    }
+}
+
 /// A finite number for which `ok` holds, `what` describing the condition in the error.
 fn number_where(text: &str, ok: fn(f64) -> bool, what: &str) -> Result<f64, String> {
     let value = finite_number(text)?;
@@ -312,7 +327,7 @@ fn speed_range(text: &str) -> Result<Speeds, String> {
             "`{text}` is not START:STOP:N (three fields separated by `:`, e.g. 0:1000:51)"
         ));
     };
-    let number = |what: &str, field: &str| finite_number(field).map_err(|e| format!("{what} {e}"));
+    let number = |what: &str, field: &str| spin_speed(field).map_err(|e| format!("{what} {e}"));
     let (start, stop) = (number("START", start)?, number("STOP", stop)?);
     let n = match n.trim().parse::<usize>() {
         Ok(n) if n >= 1 => n,
