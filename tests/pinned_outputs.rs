@@ -314,3 +314,33 @@ fn a_bias_current_whose_gains_underflow_is_refused() {
     let result = MagneticBearing::new(Actuator::paper_table1(), 1e-320, distinct_controller());
     assert!(result.is_err());
 }
+
+#[test]
+fn an_unbalance_load_knows_the_size_of_its_rotor() {
+    let rotor = single_dof_rotor();
+    let load = rotordyn::UnbalanceLoad::new(
+        &rotor,
+        vec![rotordyn::Unbalance::disk(2, DISK_MASS, 1e-5, 0.0)],
+    )
+    .unwrap();
+    assert_eq!(load.n_dofs(), rotor.n_dofs());
+    assert_eq!(rotor.n_dofs(), 5 * 5);
+}
+
+#[test]
+fn a_thermal_load_whose_vector_overflows_is_an_error() {
+    // Finite moments of opposite signs at neighbouring nodes: their difference, the nodal
+    // moment of Eq. 16, overflows to infinity; the load must say so, not return inf.
+    let rotor = single_dof_rotor();
+    let moments: Vec<rotordyn::ThermalMoment> = (0..rotor.n_nodes())
+        .map(|i| rotordyn::ThermalMoment {
+            m_x: if i % 2 == 0 { 1.5e308 } else { -1.5e308 },
+            m_y: 0.0,
+        })
+        .collect();
+    let load = rotordyn::ThermalLoad::at_nodes(&rotor, moments).unwrap();
+    assert!(matches!(
+        load.vector(&rotor),
+        Err(rotordyn::Error::Numerical { .. })
+    ));
+}
