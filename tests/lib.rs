@@ -1,6 +1,7 @@
 //! The test suite, one binary (fewer link steps on small machines).
 
 mod amb;
+mod amb_loop;
 mod amb_rotor;
 mod builder;
 mod campbell;

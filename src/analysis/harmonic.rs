@@ -25,7 +25,7 @@ use crate::model::{DofSelection, GlobalMatrix, Rotor};
 use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{SparseColMat, Triplet};
-use faer::{Col, c64};
+use faer::{Mat, c64};
 use num_complex::Complex64;
 
 /// Harmonic response analysis: synchronous ([`HarmonicResponse::solve`], unbalance responses)
@@ -163,8 +163,10 @@ impl<'a> HarmonicResponse<'a> {
         self.rotor
     }
 
-    /// Solves `A(Ω, ω) Q = F` in place on the free DOFs: `x` holds `F` on entry and `Q` on
-    /// return. The banded path refills and refactors the prepared storage without allocating.
+    /// Solves `A(Ω, ω) Q = F` in place on the free DOFs, with one factorization for any number
+    /// of right-hand sides: `x` holds the columns `F` one after the other (a multiple of the
+    /// number of free DOFs long) on entry and `Q` on return. The banded path refills and
+    /// refactors the prepared storage without allocating.
     ///
     /// # Errors
     /// As [`HarmonicResponse::solve_at`] (not the load checks).
@@ -189,7 +191,9 @@ impl<'a> HarmonicResponse<'a> {
                 support_entries(self.rotor, &self.free, w, |i, j, v| lu.add(i, j, v))?;
                 lu.equilibrate();
                 lu.factor().map_err(|_| singular())?;
-                lu.solve_in_place(x);
+                for column in x.chunks_exact_mut(self.free.len()) {
+                    lu.solve_in_place(column);
+                }
             }
             Solver::Sparse(symbolic) => {
                 let a = dynamic_stiffness(
@@ -211,10 +215,13 @@ impl<'a> HarmonicResponse<'a> {
                 };
                 let lu = Lu::try_new_with_symbolic(symbolic.clone(), a.as_ref())
                     .map_err(|_| singular())?;
-                let mut col = Col::<c64>::from_fn(x.len(), |i| x[i]);
-                lu.solve_in_place(col.as_mat_mut());
-                for (x, &v) in x.iter_mut().zip(col.iter()) {
-                    *x = v;
+                let n = self.free.len();
+                let mut cols = Mat::<c64>::from_fn(n, x.len() / n, |i, j| x[j * n + i]);
+                lu.solve_in_place(cols.as_mut());
+                for (j, column) in x.chunks_exact_mut(n).enumerate() {
+                    for (i, x) in column.iter_mut().enumerate() {
+                        *x = cols[(i, j)];
+                    }
                 }
             }
         }

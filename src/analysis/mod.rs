@@ -7,6 +7,8 @@ pub mod frequency_response;
 pub mod harmonic;
 pub mod modal;
 mod partial;
+pub mod sensitivity;
+pub mod stability;
 pub mod statics;
 mod system;
 pub mod transient;
@@ -19,6 +21,12 @@ pub use modal::{
     AUTO_DENSE_LIMIT, DEFAULT_MAX_DAMPING_RATIO, DEFAULT_MEMORY_LIMIT, EigenSolver, Modal,
     ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, RESIDUAL_TOLERANCE, STABILITY_MARGIN,
     Stability, SupportPolicy, WHIRL_RATIO_TOLERANCE, Whirl,
+};
+pub use sensitivity::{
+    AxisSensitivity, Crossing, Sensitivity, SensitivitySolution, ZONE_LIMITS, Zone,
+};
+pub use stability::{
+    ClassifiedMode, FLEXIBLE_BENDING_SHARE, INERTIA_SHARE_LIMIT, ModeClass, StabilityReport,
 };
 pub use statics::{ConstraintReaction, NodalLoad, StaticSolution, StaticSupportModel, Statics};
 pub use transient::{SupportDynamics, TimeHistory, TimeResponse, TransientStart};

@@ -413,6 +413,11 @@ impl<'a> Modal<'a> {
         self
     }
 
+    /// The number of modes asked for (`usize::MAX` for all).
+    pub(super) fn mode_count(&self) -> usize {
+        self.modes
+    }
+
     /// Number of internal support states the analysis couples (exact policy).
     fn support_states(&self) -> usize {
         if self.policy != SupportPolicy::Exact {
@@ -591,6 +596,42 @@ impl Verdict {
         }
         verdict.stable = worst <= 0.0;
         verdict
+    }
+}
+
+impl<'a> PreparedModal<'a> {
+    /// The configured speed Ω \[rad/s\].
+    pub(super) fn speed(&self) -> f64 {
+        self.config.speed
+    }
+
+    /// The rotor.
+    pub(super) fn rotor(&self) -> &'a Rotor {
+        self.rotor
+    }
+
+    /// The free lateral DOFs.
+    pub(super) fn free(&self) -> &DofSelection {
+        &self.free
+    }
+
+    /// The structural matrices on the free DOFs.
+    pub(super) fn matrices(&self) -> &FreeMatrices {
+        &self.matrices
+    }
+
+    /// The support terms a computed `mode` solves: exact dynamics where the policy couples
+    /// them, every other support at the mode's support frequency (or the speed).
+    pub(super) fn terms_of(&self, mode: &Mode) -> Result<SupportTerms> {
+        let exact = self.config.policy == SupportPolicy::Exact;
+        let omega = mode.support_frequency.unwrap_or(self.config.speed.abs());
+        support_terms(self.rotor, &self.free, |s| {
+            if exact && s.support.dynamics().is_some() {
+                SupportEvaluation::Dynamic
+            } else {
+                SupportEvaluation::At(omega)
+            }
+        })
     }
 }
 

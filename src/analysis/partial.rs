@@ -68,7 +68,7 @@ trait Operator {
 
 impl FreeMatrices {
     /// `K' = K + K_s` and `D' = C + C_s − Ω G` on the free DOFs.
-    fn pencil_matrices(
+    pub(super) fn pencil_matrices(
         &self,
         speed: f64,
         terms: &SupportTerms,

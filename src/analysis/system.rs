@@ -69,6 +69,24 @@ impl DynamicAxis {
         m.lu().solve(&rhs)
     }
 
+    /// `C (s I − A)⁻² B`: minus the derivative of [`DynamicAxis::transfer`] with respect to
+    /// `s`, and its derivative with respect to a shift `A → A + εI`; infinite at a pole.
+    pub fn squared_transfer(&self, s: Complex64) -> Complex64 {
+        let d = &self.dynamics;
+        let ns = self.n_states();
+        let Some(x) = self.state_response(s) else {
+            return Complex64::new(f64::INFINITY, 0.0);
+        };
+        let m = nalgebra::DMatrix::from_fn(ns, ns, |i, j| {
+            let diagonal = if i == j { s } else { Complex64::new(0.0, 0.0) };
+            diagonal - d.a[(i, j)]
+        });
+        match m.lu().solve(&x) {
+            Some(y) => y.iter().zip(d.c.iter()).map(|(y, c)| y * c).sum(),
+            None => Complex64::new(f64::INFINITY, 0.0),
+        }
+    }
+
     /// The transfer `C (s I − A)⁻¹ B` of the internal states from the sensor displacement to
     /// the actuator force at the complex frequency `s` (feedthrough excluded); infinite at a
     /// pole.

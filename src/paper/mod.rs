@@ -27,6 +27,7 @@ use crate::load::{Unbalance, UnbalanceLoad};
 use crate::material::{Material, TemperatureTable};
 use crate::model::{Rotor, RotorBuilder, ShaftSegment};
 use crate::support::MagneticBearing;
+use crate::support::magnetic::{Actuator, Controller};
 use crate::thermal::{AmbStator, Frame, RotorGeometry, SteadyConduction, Surface, ThermalMaterial};
 
 /// Segments L1–L6: (length \[m\], outer diameter \[m\], elements).
@@ -91,7 +92,16 @@ pub fn shaft_and_disk() -> RotorBuilder {
 /// # Errors
 /// An invalid bias current.
 pub fn rotor(bias_current: f64) -> Result<Rotor> {
-    let amb = MagneticBearing::paper_table1(bias_current)?;
+    rotor_with(bias_current, Controller::paper_table1())
+}
+
+/// The paper rotor on two magnetic bearings with the Table 1 actuator at bias current
+/// `bias_current` \[A\] and `controller` on every axis (e.g. [`Controller::paper_retuned`]).
+///
+/// # Errors
+/// An invalid bias current.
+pub fn rotor_with(bias_current: f64, controller: Controller) -> Result<Rotor> {
+    let amb = MagneticBearing::new(Actuator::paper_table1(), bias_current, controller)?;
     shaft_and_disk()
         .support(AMB_NODES[0], amb.clone())
         .support(AMB_NODES[1], amb)

@@ -75,6 +75,23 @@ impl Controller {
         }
     }
 
+    /// **Not the paper's values**: Table 1 with the derivative gain lowered to kd = 5·10⁻⁴ s
+    /// (from 2·10⁻³ s), everything else as [`Controller::paper_table1`] (E7 lags kept).
+    ///
+    /// With the printed kd the exact closed loop of the paper rotor is unstable at every
+    /// studied operating point (a near-rigid cylindrical mode near 6·10³ rad/s: the printed
+    /// derivative action, lagged by the filter, the amplifier and the delay, damps it
+    /// negatively). This retuned loop is stable in all 16 cases of the paper study and keeps
+    /// the sensitivity peaks in ISO 14839-3 zones A–C; the evidence (eigenvalues, mode classes,
+    /// margins, |S| zones per case) is in docs/theory.md §9. It changes the synchronous
+    /// response: K_amb(838 rad/s) = 9.05·10⁶ N/m and C_amb = 5.46·10³ N·s/m at 3 A, against
+    /// 1.43·10⁷ N/m and 3.01·10⁴ N·s/m as printed.
+    pub fn paper_retuned() -> Self {
+        let mut retuned = Self::paper_table1();
+        retuned.p.kd = 5e-4;
+        retuned
+    }
+
     /// A builder holding this controller's parameters, to change some of them.
     pub fn to_builder(&self) -> ControllerBuilder {
         self.p

@@ -85,7 +85,8 @@ impl Axis {
         }
     }
 
-    fn name(self) -> &'static str {
+    /// `"x"` or `"y"`.
+    pub fn name(self) -> &'static str {
         match self {
             Axis::X => "x",
             Axis::Y => "y",
