@@ -10,23 +10,31 @@
 //! - `fig08_amb_coefficients`: K_amb(ω), C_amb(ω) for the four bias currents (Fig. 8);
 //! - `fig07_campbell`: Campbell diagram with the bearings frozen at the running speed (the
 //!   paper's reading), the 1X line and the 1X critical speeds (Fig. 7);
-//! - per study (`bias_current`, `speed`, `ambient`) and variant (`paper`, `consistent`):
-//!   `<study>_<variant>_history` (X and Y at the disk node, last 5 revolutions),
-//!   `<study>_<variant>_orbit` and `<study>_<variant>_spectrum` (Figs. 10–18);
+//! - per study (`bias_current`, `speed`, `ambient`) and variant (`paper`, `consistent`,
+//!   `exact`): `<study>_<variant>_history` (X and Y at the disk node, last 5 revolutions),
+//!   `<study>_<variant>_orbit` and `<study>_<variant>_spectrum` (Figs. 10–18), and for the
+//!   exact variant `<study>_exact_vs_frozen_orbit` (the exact loop against the frozen
+//!   coefficients of the same controller);
+//! - `sensitivity_printed` and `sensitivity_retuned`: ISO 14839-3 sensitivity |S(jω)| of the
+//!   four AMB axes at 3 A, 838 rad/s, with the printed and the retuned controller;
 //! - `summary.json` and `summary.csv`: per case the variant, bias current, speed, ambient,
 //!   peak-to-peak, orbit centre, dominant frequency, 1X amplitude, 1X share, the harmonic
-//!   solution's amplitude, the exact closed loop's largest Re λ and the run time.
+//!   solution's amplitude, the exact closed loop's largest Re λ and least-damped mode (with its
+//!   class) under the response's damping, the sensitivity peak and zone, the frozen run's
+//!   peak-to-peak (exact variant), validity warnings and the run time.
 //!
-//! The rotor is our reading of Table 1 (`rotordyn::paper`, an assumption); the two variants
-//! and why both integrate with frozen bearing coefficients are explained in
-//! `rotordyn::paper::study`.
+//! The rotor is our reading of Table 1 (`rotordyn::paper`, an assumption); the three variants
+//! are explained in `rotordyn::paper::study`.
 
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
+use rotordyn::analysis::Sensitivity;
+use rotordyn::damping::{RayleighBasis, RayleighDamping};
 use rotordyn::paper::study::{self, CaseResult, StudySettings, Variant};
 use rotordyn::plot::{Figure, Scale, Series, save_grid};
 use rotordyn::post::Window;
 use rotordyn::support::magnetic::Axis;
+use rotordyn::support::magnetic::Controller;
 use rotordyn::{Campbell, Dof, MagneticBearing, SupportPolicy, paper};
 use serde_json::json;
 use std::error::Error;
@@ -157,6 +165,79 @@ fn label(study: &str, r: &CaseResult) -> String {
     }
 }
 
+/// The sensitivity functions of the four AMB axes at 3 A, 838 rad/s, 1 % structural Rayleigh
+/// damping, with the printed and the retuned controller.
+fn sensitivity(out: &Path) -> Res<()> {
+    let frequencies: Vec<f64> = (0..1000)
+        .map(|i| 10.0 * 1e4_f64.powf(i as f64 / 999.0))
+        .collect();
+    for (name, controller) in [
+        ("printed", Controller::paper_table1()),
+        ("retuned", Controller::paper_retuned()),
+    ] {
+        let rotor = paper::rotor_with(3.0, controller)?;
+        let (rayleigh, _) = RayleighDamping::from_rotor(&rotor, 838.0, 0.01, 0.01)?;
+        let c = rayleigh.matrix(&rotor, RayleighBasis::Structural)?;
+        let s = Sensitivity::new(&rotor, 838.0)?
+            .damping(&c)?
+            .solve(&frequencies)?;
+        let worst = s.worst().ok_or("no AMB axis")?;
+        s.figure(format!(
+            "Sensitivity, {name} controller, 3 A, 838 rad/s: peak {:.2} (zone {})",
+            worst.peak,
+            worst.zone.name()
+        ))
+        .y_scale(Scale::Log10)
+        .save(out.join(format!("sensitivity_{name}")))?;
+        let mut columns = vec![("omega_rad_s".to_string(), frequencies.clone())];
+        for a in &s.axes {
+            columns.push((
+                format!("abs_S_node{}_{}", a.node, a.axis.name()),
+                a.sensitivity.iter().map(|v| v.norm()).collect(),
+            ));
+        }
+        write_csv(&out.join(format!("sensitivity_{name}.csv")), &columns)?;
+    }
+    Ok(())
+}
+
+/// The exact loop's orbits against the frozen coefficients of the same controller.
+fn exact_vs_frozen(out: &Path, study: &str, results: &[&CaseResult]) -> Res<()> {
+    let um = 1e6;
+    let mut orbit = Figure::new(
+        format!(
+            "Orbits, {} study: exact loop vs frozen",
+            study.replace('_', " ")
+        ),
+        "x [µm]",
+        "y [µm]",
+    )
+    .equal_aspect();
+    for r in results {
+        let name = label(study, r);
+        for (tag, h, dashed) in [
+            ("exact", Some(&r.history), false),
+            ("frozen", r.frozen.as_ref(), true),
+        ] {
+            let Some(h) = h else { continue };
+            let keep = (std::f64::consts::TAU / h.speed.abs() / h.sample_interval) as usize;
+            let from = h.times.len().saturating_sub(keep + 1);
+            let x: Vec<f64> = h.x[0][from..].iter().map(|v| v * um).collect();
+            let y: Vec<f64> = h.y[0][from..].iter().map(|v| v * um).collect();
+            let label = format!("{name} {tag}");
+            orbit = orbit.series(if dashed {
+                Series::dashed(label, x, y)
+            } else {
+                Series::line(label, x, y)
+            });
+        }
+    }
+    orbit
+        .size(700, 700)
+        .save(out.join(format!("{study}_exact_vs_frozen_orbit")))?;
+    Ok(())
+}
+
 /// Figs. 10–18: histories, orbits and spectra of one study and variant.
 fn study_figures(out: &Path, study: &str, variant: Variant, results: &[&CaseResult]) -> Res<()> {
     let stem = format!("{study}_{}", variant.name());
@@ -233,10 +314,11 @@ fn main() -> Res<()> {
     std::fs::create_dir_all(&out)?;
     amb_coefficients(&out)?;
     campbell(&out)?;
+    sensitivity(&out)?;
 
     let settings = StudySettings::default();
     let mut jobs = Vec::new();
-    for variant in [Variant::Paper, Variant::Consistent] {
+    for variant in Variant::ALL {
         for (name, cases) in study::section4_cases(variant) {
             jobs.extend(cases.into_iter().map(|c| (name, c)));
         }
@@ -256,7 +338,7 @@ fn main() -> Res<()> {
         .collect::<Result<_, _>>()?;
     bar.finish_and_clear();
 
-    for variant in [Variant::Paper, Variant::Consistent] {
+    for variant in Variant::ALL {
         for name in ["bias_current", "speed", "ambient"] {
             let of: Vec<&CaseResult> = results
                 .iter()
@@ -264,55 +346,70 @@ fn main() -> Res<()> {
                 .map(|(_, r)| r)
                 .collect();
             study_figures(&out, name, variant, &of)?;
+            if variant == Variant::Exact {
+                exact_vs_frozen(&out, name, &of)?;
+            }
         }
     }
 
     // Summary: JSON, CSV and a table on stdout.
     let mut table = String::from(
         "variant,study,bias_current_A,speed_rad_s,ambient_C,p2p_x_m,p2p_y_m,centre_x_m,centre_y_m,\
-         dominant_rad_s,amp_1x_x_m,amp_1x_y_m,ratio_1x,harmonic_x_m,harmonic_y_m,exact_max_re_1_s,run_time_s\n",
+         dominant_rad_s,amp_1x_x_m,amp_1x_y_m,ratio_1x,harmonic_x_m,harmonic_y_m,exact_max_re_1_s,\
+         least_damped_zeta,least_damped_class,sensitivity_peak,sensitivity_zone,frozen_p2p_x_m,\
+         max_rotor_temperature_C,warnings,run_time_s\n",
     );
     let mut cases = Vec::new();
     println!(
-        "{:<10} {:<12} {:>4} {:>6} {:>5} | {:>9} {:>9} | {:>10} {:>10} | {:>9} {:>9} {:>6} | {:>8} {:>6}",
+        "{:<10} {:<12} {:>4} {:>6} {:>5} | {:>9} {:>11} | {:>9} {:>9} {:>6} | {:>8} {:>7} {:<17} | {:>5} {:>4} | {:>6}",
         "variant",
         "study",
         "Ib",
         "Ω",
         "T",
         "p2p x µm",
-        "p2p y µm",
-        "centre x",
         "centre y µm",
         "1X x µm",
         "harm. µm",
         "1X sh",
-        "exact Re",
+        "max Re",
+        "ζ min",
+        "least damped",
+        "|S|",
+        "zone",
         "t [s]"
     );
     for (name, r) in &results {
         let s = &r.summary;
         let c = s.case;
+        let least = &s.least_damped;
         println!(
-            "{:<10} {:<12} {:>4} {:>6} {:>5} | {:>9.4} {:>9.4} | {:>10.4} {:>10.4} | {:>9.4} {:>9.4} {:>6.4} | {:>8.1} {:>6.3}",
+            "{:<10} {:<12} {:>4} {:>6} {:>5} | {:>9.4} {:>11.4} | {:>9.4} {:>9.4} {:>6.4} | {:>8.1} {:>7.4} {:<17} | {:>5.2} {:>4} | {:>6.3}{}",
             c.variant.name(),
             name,
             c.bias_current,
             c.speed,
             c.ambient,
             s.peak_to_peak[0] * 1e6,
-            s.peak_to_peak[1] * 1e6,
-            s.orbit_centre[0] * 1e6,
             s.orbit_centre[1] * 1e6,
             s.amplitude_1x[0] * 1e6,
             s.harmonic_amplitude[0] * 1e6,
             s.ratio_1x[0].min(s.ratio_1x[1]),
             s.exact_max_real_part,
-            s.run_time
+            least.damping_ratio,
+            least.class.name(),
+            s.sensitivity_peak,
+            s.sensitivity_zone.map_or("-", |z| z.name()),
+            s.run_time,
+            if s.warnings.is_empty() {
+                ""
+            } else {
+                " (warning)"
+            }
         );
         writeln!(
             table,
-            "{},{name},{},{},{},{:e},{:e},{:e},{:e},{},{:e},{:e},{},{:e},{:e},{},{}",
+            "{},{name},{},{},{},{:e},{:e},{:e},{:e},{},{:e},{:e},{},{:e},{:e},{},{},{},{},{},{},{},\"{}\",{}",
             c.variant.name(),
             c.bias_current,
             c.speed,
@@ -328,14 +425,24 @@ fn main() -> Res<()> {
             s.harmonic_amplitude[0],
             s.harmonic_amplitude[1],
             s.exact_max_real_part,
+            least.damping_ratio,
+            least.class.name(),
+            s.sensitivity_peak,
+            s.sensitivity_zone.map_or("unstable", |z| z.name()),
+            s.frozen_peak_to_peak
+                .map_or(String::new(), |p| format!("{:e}", p[0])),
+            s.max_rotor_temperature,
+            s.warnings.join("; ").replace('"', "'"),
             s.run_time
         )?;
+        let stable = s.exact_max_real_part <= 0.0;
         cases.push(json!({
             "variant": c.variant.name(),
             "study": name,
             "bias_current_A": c.bias_current,
             "speed_rad_s": c.speed,
             "ambient_C": c.ambient,
+            "controller": if c.variant == Variant::Exact { "retuned (kd = 5e-4 s)" } else { "Table 1 as printed" },
             "peak_to_peak_m": {"x": s.peak_to_peak[0], "y": s.peak_to_peak[1]},
             "orbit_centre_m": {"x": s.orbit_centre[0], "y": s.orbit_centre[1]},
             "dominant_frequency_rad_s": {"x": s.dominant_frequency[0], "y": s.dominant_frequency[1]},
@@ -343,8 +450,40 @@ fn main() -> Res<()> {
             "ratio_1x": {"x": s.ratio_1x[0], "y": s.ratio_1x[1]},
             "harmonic_amplitude_m": {"x": s.harmonic_amplitude[0], "y": s.harmonic_amplitude[1]},
             "static_displacement_m": {"x": s.static_displacement[0], "y": s.static_displacement[1]},
-            "exact_closed_loop_max_real_part_1_s": s.exact_max_real_part,
+            "exact_closed_loop": {
+                "stable": stable,
+                "verdict": if stable {
+                    "stable".to_string()
+                } else {
+                    format!(
+                        "UNSTABLE: the {} {} mode at {:.0} rad/s grows (ζ = {:.4}); the time response integrates frozen coefficients",
+                        least.class.name(),
+                        least.whirl.name(),
+                        least.eigenvalue.im,
+                        least.damping_ratio
+                    )
+                },
+                "max_real_part_1_s": s.exact_max_real_part,
+                "least_damped": {
+                    "eigenvalue_1_s": {"re": least.eigenvalue.re, "im": least.eigenvalue.im},
+                    "damping_ratio": least.damping_ratio,
+                    "class": least.class.name(),
+                    "whirl": least.whirl.name(),
+                },
+                "damping": "the response's Rayleigh damping",
+            },
+            "sensitivity": {
+                "peak": s.sensitivity_peak,
+                "peak_frequency_rad_s": s.sensitivity_peak_frequency,
+                "zone": s.sensitivity_zone.map_or("not applicable: the closed loop is unstable", |z| z.name()),
+            },
+            "frozen_run": s.frozen_peak_to_peak.map(|p| json!({
+                "peak_to_peak_m": {"x": p[0], "y": p[1]},
+                "orbit_centre_m": s.frozen_orbit_centre.map(|c| json!({"x": c[0], "y": c[1]})),
+            })),
             "mean_rotor_temperature_C": s.mean_rotor_temperature,
+            "max_rotor_temperature_C": s.max_rotor_temperature,
+            "warnings": s.warnings,
             "disk_thermal_moment_m_x_N_m": s.disk_thermal_moment,
             "run_time_s": s.run_time,
         }));

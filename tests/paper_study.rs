@@ -1,6 +1,7 @@
 //! A reduced paper study (Section 4): the trends the paper reports, as assertions, in both
 //! variants, and the time-integrated steady state against the exact harmonic one.
 
+use rotordyn::analysis::{ModeClass, Zone};
 use rotordyn::paper::study::{Case, CaseSummary, StudySettings, Variant, run_case};
 
 fn reduced() -> StudySettings {
@@ -34,8 +35,43 @@ fn check_case(s: &CaseSummary) {
         );
         assert!((s.dominant_frequency[k] - s.case.speed).abs() < 0.06 * s.case.speed);
     }
-    // With the errata's delays the exact closed loop is unstable (E14).
-    assert!(s.exact_max_real_part > 0.0);
+    match s.case.variant {
+        // With the printed gains and the errata's delays the exact closed loop is unstable
+        // (E14): the near-rigid bounce mode.
+        Variant::Paper | Variant::Consistent => {
+            assert!(s.exact_max_real_part > 0.0);
+            assert!(s.least_damped.damping_ratio < 0.0);
+            assert_eq!(s.least_damped.class, ModeClass::RigidCylindrical);
+            assert_eq!(s.sensitivity_zone, None, "no zone for an unstable loop");
+            assert!(s.frozen_peak_to_peak.is_none());
+        }
+        // The retuned loop is stable, within ISO 14839-3 zones A–C, and its exact time response
+        // differs from the frozen coefficients only by the transient left (both steady states
+        // are the same harmonic one, E6).
+        Variant::Exact => {
+            assert!(s.exact_max_real_part < -30.0, "{s:?}");
+            assert!(s.sensitivity_zone.unwrap() <= Zone::C);
+            let frozen = s.frozen_peak_to_peak.unwrap();
+            for k in 0..2 {
+                assert!((frozen[k] - s.peak_to_peak[k]).abs() < 0.01 * s.peak_to_peak[k]);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_exact_loop_runs_end_to_end_with_the_retuned_controller() {
+    let cases: Vec<_> = [2.0, 3.5]
+        .map(|ib| run(Variant::Exact, ib, 838.0, 100.0))
+        .to_vec();
+    for s in &cases {
+        check_case(s);
+        assert!(s.warnings.is_empty());
+    }
+    assert!(cases[1].peak_to_peak[0] < cases[0].peak_to_peak[0]);
+    // The retuned loop is softer and less damped at 1X than the printed one: a larger response.
+    let printed = run(Variant::Consistent, 3.5, 838.0, 100.0);
+    assert!(cases[1].peak_to_peak[0] > 2.0 * printed.peak_to_peak[0]);
 }
 
 #[test]
@@ -76,6 +112,9 @@ fn the_orbit_centre_moves_monotonically_with_the_ambient_temperature() {
         for s in &cases {
             check_case(s);
         }
+        // The 700 °C case runs beyond the material tables.
+        assert!(cases[0].warnings.is_empty() && !cases[2].warnings.is_empty());
+        assert!(cases[2].max_rotor_temperature > 700.0);
         let y: Vec<f64> = cases.iter().map(|s| s.orbit_centre[1]).collect();
         let up = y.windows(2).all(|w| w[1] > w[0]);
         let down = y.windows(2).all(|w| w[1] < w[0]);
@@ -84,7 +123,7 @@ fn the_orbit_centre_moves_monotonically_with_the_ambient_temperature() {
         // smeared field has almost no bending moment, so its centre moves only with E(T).
         match variant {
             Variant::Paper => assert!(up && cases[0].disk_thermal_moment > 1.0),
-            Variant::Consistent => assert!(cases[0].disk_thermal_moment.abs() < 1e-2),
+            _ => assert!(cases[0].disk_thermal_moment.abs() < 1e-2),
         }
     }
 }

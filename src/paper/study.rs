@@ -1,6 +1,6 @@
 //! The parameter studies of the paper's Section 4, one case at a time: bias current, speed and
 //! ambient temperature, each as a full time response of the paper rotor at the disk node, in
-//! two variants (`examples/paper_study.rs` runs them all, in parallel, with figures).
+//! three variants (`examples/paper_study.rs` runs them all, in parallel, with figures).
 //!
 //! Per case ([`run_case`]):
 //!
@@ -13,33 +13,41 @@
 //! 3. the time response ([`TimeResponse`], Δt = 2π/(1024 Ω)) under gravity, the disk unbalance
 //!    and the thermal load, from rest, transient discarded; the disk-node orbit, its spectra and
 //!    the 1X share;
-//! 4. the exact harmonic steady state ([`HarmonicResponse`]) for comparison, and the exact
-//!    closed loop's stability ([`Modal`], errata E14).
+//! 4. the exact harmonic steady state ([`HarmonicResponse`]) for comparison; the exact closed
+//!    loop's stability with the response's damping ([`Modal::stability_report`], errata E14):
+//!    the least-damped mode with its class, and the class of the unstable one; the ISO 14839-3
+//!    sensitivity peak and zone over all four AMB axes ([`Sensitivity`], 10–10⁵ rad/s);
+//! 5. validity warnings ([`CaseSummary::warnings`]): rotor temperatures beyond the material
+//!    tables.
 //!
-//! The two variants ([`Variant`]):
+//! The three variants ([`Variant`]):
 //!
-//! | | `Paper` (the printed model) | `Consistent` (the crate's defaults, errata) |
-//! |---|---|---|
-//! | static loads | K_amb(Ω) frozen: sag W/K_amb | integral action holds the sensors (E13) |
-//! | thermal field | rotor at standstill (hot spot fixed under the hot coils) | spinning rotor in the stator frame: the hot spot is smeared (E11) |
-//! | thermal load | Eq. 16 as printed (E9) | consistent element load |
-//! | damping | β (K_all + K_AMB(Ω)) (E12) | β K_all |
-//! | dynamics | K_amb(Ω), C_amb(Ω) frozen | the same (see below) |
+//! | | `Paper` (the printed model) | `Consistent` (the crate's defaults, errata) | `Exact` (the exact loop) |
+//! |---|---|---|---|
+//! | controller | Table 1 as printed | Table 1 as printed | [`Controller::paper_retuned`] (kd = 5·10⁻⁴ s) |
+//! | static loads | K_amb(Ω) frozen: sag W/K_amb | integral action holds the sensors (E13) | as `Consistent` |
+//! | thermal field | rotor at standstill (hot spot fixed under the hot coils) | spinning rotor in the stator frame: the hot spot is smeared (E11) | as `Consistent` |
+//! | thermal load | Eq. 16 as printed (E9) | consistent element load | as `Consistent` |
+//! | damping | β (K_all + K_AMB(Ω)) (E12) | β K_all | as `Consistent` |
+//! | dynamics | K_amb(Ω), C_amb(Ω) frozen | the same | controller, amplifier and delay states integrated ([`SupportDynamics::Exact`]), and a frozen run of the same controller for comparison |
 //!
-//! Both variants integrate with the bearings' coefficients at the running speed: with the
-//! errata's delay defaults (E7) the exact AMB closed loop of this rotor is unstable at every
-//! studied speed (a mode near 6.2e3 rad/s, ζ ≈ −0.11), so an exact time response diverges; the
-//! summary reports the exact loop's largest Re λ for every case instead. For the synchronous
-//! steady state the frozen coefficients are exact (E6).
+//! The `Paper` and `Consistent` variants integrate with the bearings' coefficients at the
+//! running speed: with the printed gains and the errata's delay defaults (E7) the exact AMB
+//! closed loop of this rotor is unstable in every case (the near-rigid cylindrical mode near
+//! 5.5–7·10³ rad/s, ζ = −0.016 at 2 A to −0.11 at 3 A), so an exact time response diverges. For
+//! the synchronous steady state the frozen coefficients are exact (E6). The `Exact` variant
+//! runs the exact loop end to end with the retuned controller, which is stable in every case.
 
 use crate::analysis::{
-    HarmonicResponse, Modal, StaticSupportModel, SupportDynamics, TimeHistory, TimeResponse,
+    HarmonicResponse, Modal, ModeClass, Sensitivity, StaticSupportModel, SupportDynamics,
+    TimeHistory, TimeResponse, Whirl, Zone,
 };
 use crate::damping::{RayleighBasis, RayleighDamping};
 use crate::error::Result;
 use crate::load::ThermalLoadModel;
 use crate::model::{Dof, Rotor};
 use crate::post::Window;
+use crate::support::magnetic::Controller;
 use crate::thermal::{Frame, ThermalSections};
 use std::time::Instant;
 
@@ -50,14 +58,29 @@ pub enum Variant {
     Paper,
     /// The crate's defaults from the errata.
     Consistent,
+    /// `Consistent` with [`Controller::paper_retuned`] and the exact AMB loop in the time
+    /// domain.
+    Exact,
 }
 
 impl Variant {
-    /// `"paper"` or `"consistent"`.
+    /// All variants.
+    pub const ALL: [Variant; 3] = [Variant::Paper, Variant::Consistent, Variant::Exact];
+
+    /// `"paper"`, `"consistent"` or `"exact"`.
     pub fn name(self) -> &'static str {
         match self {
             Variant::Paper => "paper",
             Variant::Consistent => "consistent",
+            Variant::Exact => "exact",
+        }
+    }
+
+    /// The controller of the variant's bearings.
+    pub fn controller(self) -> Controller {
+        match self {
+            Variant::Paper | Variant::Consistent => Controller::paper_table1(),
+            Variant::Exact => Controller::paper_retuned(),
         }
     }
 }
@@ -101,8 +124,21 @@ impl Default for StudySettings {
     }
 }
 
-/// The summary of one case (SI units; per direction `[x, y]`).
+/// The least-damped mode of the exact closed loop, with the response's damping.
 #[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LeastDamped {
+    /// Eigenvalue λ \[1/s\].
+    pub eigenvalue: num_complex::Complex64,
+    /// Damping ratio ζ \[-\] (negative: unstable).
+    pub damping_ratio: f64,
+    /// Its class.
+    pub class: ModeClass,
+    /// Its whirl.
+    pub whirl: Whirl,
+}
+
+/// The summary of one case (SI units; per direction `[x, y]`).
+#[derive(Debug, Clone, PartialEq)]
 pub struct CaseSummary {
     /// The case.
     pub case: Case,
@@ -120,8 +156,28 @@ pub struct CaseSummary {
     pub harmonic_amplitude: [f64; 2],
     /// Static part of the disk-node displacement \[m\].
     pub static_displacement: [f64; 2],
-    /// Largest Re λ of the exact AMB closed loop at this operating point \[1/s\] (> 0: unstable).
+    /// Largest Re λ of the exact AMB closed loop at this operating point, with the response's
+    /// Rayleigh damping \[1/s\] (> 0: unstable).
     pub exact_max_real_part: f64,
+    /// The least-damped mode of the exact closed loop (with the response's damping).
+    pub least_damped: LeastDamped,
+    /// Largest ISO 14839-3 sensitivity peak |S| over the four AMB axes \[-\].
+    pub sensitivity_peak: f64,
+    /// Frequency of that peak \[rad/s\].
+    pub sensitivity_peak_frequency: f64,
+    /// Zone of that peak; `None` if the closed loop is unstable (S is then no frequency
+    /// response of the machine, and ISO 14839-3 does not apply).
+    pub sensitivity_zone: Option<Zone>,
+    /// Peak-to-peak of the frozen-coefficient run of the same controller (`Exact` variant
+    /// only) \[m\].
+    pub frozen_peak_to_peak: Option<[f64; 2]>,
+    /// Orbit centre of the frozen-coefficient run (`Exact` variant only) \[m\].
+    pub frozen_orbit_centre: Option<[f64; 2]>,
+    /// Highest element mean temperature of the rotor \[°C\].
+    pub max_rotor_temperature: f64,
+    /// Where the case leaves the model's validity (e.g. temperatures beyond the material
+    /// tables); empty if nowhere.
+    pub warnings: Vec<String>,
     /// Mean rotor temperature of the thermal field \[°C\].
     pub mean_rotor_temperature: f64,
     /// Restrained thermal moment m_x at the disk node \[N·m\].
@@ -137,7 +193,19 @@ pub struct CaseResult {
     pub summary: CaseSummary,
     /// The disk-node history after the discarded transient.
     pub history: TimeHistory,
+    /// The frozen-coefficient history of the same controller (`Exact` variant only).
+    pub frozen: Option<TimeHistory>,
 }
+
+/// Frequencies of the sensitivity sweep: 400 points, log-spaced from 10 to 10⁵ rad/s.
+fn sensitivity_frequencies() -> Vec<f64> {
+    (0..400)
+        .map(|i| 10.0 * 1e4_f64.powf(i as f64 / 399.0))
+        .collect()
+}
+
+/// Highest temperature of the assumed steel tables of [`super::thermal_steel`] \[°C\].
+const TABLE_LIMIT: f64 = 700.0;
 
 /// Runs one case (module docs).
 ///
@@ -147,15 +215,15 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
     let started = Instant::now();
     let node = super::DISK_NODE;
     let speed = case.speed;
-    let nominal = super::rotor(case.bias_current)?;
+    let nominal = super::rotor_with(case.bias_current, case.variant.controller())?;
     let frame = match case.variant {
         Variant::Paper => Frame::Rotor,
-        Variant::Consistent => Frame::Stator { speed },
+        Variant::Consistent | Variant::Exact => Frame::Stator { speed },
     };
     let field = super::thermal_problem(&nominal, case.ambient, frame)?.solve()?;
     let sections = ThermalSections::new(super::REFERENCE_TEMPERATURE);
-    let rotor: Rotor =
-        nominal.at_element_temperatures(&sections.element_temperatures(&nominal, &field)?)?;
+    let temperatures = sections.element_temperatures(&nominal, &field)?;
+    let rotor: Rotor = nominal.at_element_temperatures(&temperatures)?;
     let mut thermal = sections.thermal_load(&rotor, &field)?;
     let (static_model, basis) = match case.variant {
         Variant::Paper => {
@@ -165,27 +233,55 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
                 RayleighBasis::WithSupportsAt { frequency: speed },
             )
         }
-        Variant::Consistent => (StaticSupportModel::Consistent, RayleighBasis::Structural),
+        Variant::Consistent | Variant::Exact => {
+            (StaticSupportModel::Consistent, RayleighBasis::Structural)
+        }
     };
     let xi = settings.damping_ratio;
     let (rayleigh, _) = RayleighDamping::from_rotor(&rotor, speed, xi, xi)?;
     let c = rayleigh.matrix(&rotor, basis)?;
     let unbalance = super::unbalance(&rotor)?;
-    let history = TimeResponse::new(&rotor, speed)
-        .support_dynamics(SupportDynamics::Frozen)
-        .static_support_model(static_model)
-        .damping(c.clone())
-        .unbalance(unbalance.clone())
-        .thermal(thermal.clone())
-        .steps_per_revolution(settings.steps_per_revolution)
-        .revolutions(settings.revolutions)
-        .discard_revolutions(settings.discard)
-        .output_nodes(vec![node])
-        .run()?;
+    let response = |dynamics| {
+        TimeResponse::new(&rotor, speed)
+            .support_dynamics(dynamics)
+            .static_support_model(static_model)
+            .damping(c.clone())
+            .unbalance(unbalance.clone())
+            .thermal(thermal.clone())
+            .steps_per_revolution(settings.steps_per_revolution)
+            .revolutions(settings.revolutions)
+            .discard_revolutions(settings.discard)
+            .output_nodes(vec![node])
+            .run()
+    };
+    let (history, frozen) = match case.variant {
+        Variant::Paper | Variant::Consistent => (response(SupportDynamics::Frozen)?, None),
+        Variant::Exact => (
+            response(SupportDynamics::Exact)?,
+            Some(response(SupportDynamics::Frozen)?),
+        ),
+    };
     let q = HarmonicResponse::new(&rotor)?
         .damping(&c)?
         .unbalance(&unbalance, speed)?;
+    let report = Modal::new(&rotor)
+        .speed(speed)
+        .damping(&c)
+        .stability_report(1)?;
+    let least = report.least_damped().ok_or(crate::Error::Numerical {
+        what: "paper study",
+        reason: "the closed loop has no oscillatory mode".into(),
+    })?;
+    let sensitivity = Sensitivity::new(&rotor, speed)?
+        .damping(&c)?
+        .solve(&sensitivity_frequencies())?;
+    let worst = sensitivity.worst().ok_or(crate::Error::Numerical {
+        what: "paper study",
+        reason: "the rotor has no AMB loop".into(),
+    })?;
     let orbit = history.orbit(node)?;
+    let frozen_orbit = frozen.as_ref().map(|h| h.orbit(node)).transpose()?;
+    let max_rotor_temperature = temperatures.iter().copied().fold(f64::MIN, f64::max);
     let mut summary = CaseSummary {
         case: *case,
         peak_to_peak: orbit.peak_to_peak,
@@ -195,11 +291,20 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
         ratio_1x: [0.0; 2],
         harmonic_amplitude: [q[Dof::X.global(node)].norm(), q[Dof::Y.global(node)].norm()],
         static_displacement: history.static_displacement[0],
-        exact_max_real_part: Modal::new(&rotor)
-            .speed(speed)
-            .solve()?
-            .stability
-            .max_real_part,
+        exact_max_real_part: report.stability.max_real_part,
+        least_damped: LeastDamped {
+            eigenvalue: least.eigenvalue(),
+            damping_ratio: least.damping_ratio(),
+            class: least.class,
+            whirl: least.whirl(),
+        },
+        sensitivity_peak: worst.peak,
+        sensitivity_peak_frequency: worst.peak_frequency,
+        sensitivity_zone: report.stability.stable.then_some(worst.zone),
+        frozen_peak_to_peak: frozen_orbit.as_ref().map(|o| o.peak_to_peak),
+        frozen_orbit_centre: frozen_orbit.as_ref().map(|o| o.centre),
+        max_rotor_temperature,
+        warnings: validity_warnings(max_rotor_temperature),
         mean_rotor_temperature: field.mean_temperature(),
         disk_thermal_moment: thermal.moments()[node].m_x,
         run_time: 0.0,
@@ -211,7 +316,24 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
         summary.ratio_1x[k] = s.ratio(speed.abs())?;
     }
     summary.run_time = started.elapsed().as_secs_f64();
-    Ok(CaseResult { summary, history })
+    Ok(CaseResult {
+        summary,
+        history,
+        frozen,
+    })
+}
+
+/// The warnings of a case whose hottest rotor element is at `max_temperature` \[°C\].
+fn validity_warnings(max_temperature: f64) -> Vec<String> {
+    let mut warnings = Vec::new();
+    if max_temperature > TABLE_LIMIT {
+        warnings.push(format!(
+            "rotor at up to {max_temperature:.0} °C, beyond the E(T) and α(T) tables (to \
+             {TABLE_LIMIT:.0} °C; held constant beyond) and near iron's Curie point (≈ 770 °C), \
+             where the bearing force of Eq. 10 collapses"
+        ));
+    }
+    warnings
 }
 
 /// The cases of Section 4 for `variant`: bias current 2.0–3.5 A (838 rad/s, 100 °C), speed
