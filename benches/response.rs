@@ -1,11 +1,12 @@
-//! Response speed: the cost per frequency point of an unbalance sweep and of a receptance
-//! sweep (non-synchronous, Ω = 838 rad/s fixed) on the paper rotor, and
+//! Response speed: the cost per frequency point of an unbalance sweep, of a receptance
+//! sweep (non-synchronous, Ω = 838 rad/s fixed) and of an ISO 14839-3 sensitivity sweep (four
+//! AMB loops, 500 frequencies; target ≤ 20 ms) on the paper rotor, and
 //! rotor time responses (`TimeResponse`) at 838 rad/s with Δt = 2π/(1024 Ω): the paper's
 //! frozen AMB coefficients (Newmark), the exact AMB closed loop (trapezoidal rule, 148 states),
 //! and a 400-element rotor to show the cost per step growing linearly with the DOFs.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use rotordyn::analysis::{Excitation, SupportDynamics};
+use rotordyn::analysis::{Excitation, Sensitivity, SupportDynamics};
 use rotordyn::{
     Dof, FrequencyResponse, HarmonicResponse, MagneticBearing, Material, RotorBuilder,
     ShaftSegment, TimeResponse, paper,
@@ -32,6 +33,14 @@ fn bench(c: &mut Criterion) {
     c.bench_function(
         "paper rotor receptance at 838 rad/s, 12 outputs, 100 frequencies",
         |b| b.iter(|| black_box(response.receptance(input, &outputs, &speeds).unwrap())),
+    );
+    let frequencies: Vec<f64> = (0..500)
+        .map(|i| 10.0 * 1e4_f64.powf(i as f64 / 499.0))
+        .collect();
+    let mut sensitivity = Sensitivity::new(&rotor, 838.0).unwrap();
+    c.bench_function(
+        "paper rotor sensitivity at 838 rad/s, 4 loops, 500 frequencies",
+        |b| b.iter(|| black_box(sensitivity.solve(&frequencies).unwrap())),
     );
 
     const REVOLUTIONS: usize = 10;

@@ -1339,3 +1339,84 @@ fn strip_option<'a>(args: &[&'a str], name: &str) -> Vec<&'a str> {
     }
     out
 }
+
+/// The paper rotor's file with the retuned controller preset on both bearings and 1 %
+/// structural Rayleigh damping.
+fn retuned_paper_rotor() -> TempModel {
+    let text = std::fs::read_to_string(model_path("paper_rotor.toml")).unwrap();
+    let text = text.replace(
+        "[magnetic_bearing.controller]",
+        "[magnetic_bearing.controller]\npreset = \"paper_retuned\"",
+    );
+    let text = text
+        .lines()
+        .filter(|l| !l.starts_with("kd ="))
+        .collect::<Vec<_>>()
+        .join("\n");
+    TempModel::new(
+        "retuned-paper",
+        &format!(
+            "{text}\n[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.01\nsupport_frequency = 838.0\n"
+        ),
+    )
+}
+
+#[test]
+fn sensitivity_is_the_library_s_with_zones_for_a_stable_loop_only() {
+    let model = retuned_paper_rotor();
+    let out = run(&[
+        "sensitivity",
+        model.path(),
+        "--speed",
+        "838",
+        "--frequencies",
+        "10:1e5:300",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["closed_loop_stable"], true);
+    let frequencies = numbers(&json["frequencies"]);
+    assert_eq!(frequencies.len(), 300);
+    assert!(rel(frequencies[0], 10.0, 0.0) < 1e-12 && rel(frequencies[299], 1e5, 0.0) < 1e-12);
+    // The library, from the same file.
+    let file = ModelFile::from_path(model.path()).unwrap();
+    let rotor = file.build().unwrap();
+    let (damping, basis) = file.rayleigh_damping(&rotor).unwrap().unwrap();
+    let c = damping.matrix(&rotor, basis).unwrap();
+    let s = rotordyn::analysis::Sensitivity::new(&rotor, 838.0)
+        .unwrap()
+        .damping(&c)
+        .unwrap()
+        .solve(&frequencies)
+        .unwrap();
+    let axes = json["axes"].as_array().unwrap();
+    assert_eq!(axes.len(), 4);
+    for (a, b) in axes.iter().zip(&s.axes) {
+        assert!(rel(number(&a["peak"]), b.peak, 0.0) < 1e-9);
+        assert_eq!(a["zone"], b.zone.name());
+        let magnitude = numbers(&a["magnitude"]);
+        for (m, s) in magnitude.iter().zip(&b.sensitivity) {
+            // S = 1 + F R cancels where |S| is small: an absolute tolerance.
+            assert!((m - s.norm()).abs() < 1e-9, "{m} vs {}", s.norm());
+        }
+    }
+    assert_eq!(json["zone"], s.zone().name());
+    // The printed gains without damping: unstable, so no zone.
+    let json = run_json("sensitivity", "paper_rotor.toml", &["--speed", "838"]);
+    assert_eq!(json["closed_loop_stable"], false);
+    assert!(json["zone"].is_null() && json["axes"][0]["zone"].is_null());
+    assert_eq!(numbers(&json["frequencies"]).len(), 500);
+    // Errors: no magnetic bearing (input, 2), bad ranges (usage, 2).
+    let jeffcott = model_path("jeffcott_rotor.toml");
+    let jeffcott = jeffcott.to_str().unwrap();
+    assert_fails(
+        &["sensitivity", jeffcott, "--speed", "100"],
+        2,
+        "no [[magnetic_bearing]]",
+    );
+    assert_fails(
+        &["sensitivity", jeffcott, "--speed", "100", "--frequencies", "0:10:5"],
+        2,
+        "START `0` is not > 0",
+    );
+}

@@ -1968,3 +1968,46 @@ fn read_errors_name_their_entry_and_key() {
         assert!(message.starts_with(&want), "{message:?} is not at {want}");
     }
 }
+
+#[test]
+fn controller_presets_are_named_and_their_values_can_be_changed() {
+    use rotordyn::support::magnetic::Controller;
+    let preset = |table: &str| {
+        let text = replace_nth(
+            VALID,
+            "sensor_gain = 1.6e4\ncontroller_gain = 4.0\nkp = 0.6\nkic = 30.0\nkd = 2e-3",
+            table,
+            0,
+        );
+        let rotor = ModelFile::from_toml_str(&text).unwrap().build().unwrap();
+        rotor.supports()[0].support.coefficients(838.0).unwrap()
+    };
+    let of = |c: Controller| {
+        MagneticBearing::new(
+            rotordyn::support::magnetic::Actuator::builder()
+                .pole_area(2.6e-4)
+                .turns(160.0)
+                .air_gap(3e-4)
+                .build()
+                .unwrap(),
+            3.0,
+            c,
+        )
+        .unwrap()
+        .coefficients(838.0)
+        .unwrap()
+    };
+    assert_eq!(preset("preset = \"paper_table1\""), of(Controller::paper_table1()));
+    assert_eq!(preset("preset = \"paper_retuned\""), of(Controller::paper_retuned()));
+    let faster = Controller::paper_retuned()
+        .to_builder()
+        .amplifier_time_constant(5e-5)
+        .build()
+        .unwrap();
+    assert_eq!(
+        preset("preset = \"paper_retuned\"\namplifier_time_constant = 5e-5"),
+        of(faster)
+    );
+    let text = replace_nth(VALID, "kd = 2e-3", "kd = 2e-3\npreset = \"pid\"", 0);
+    assert_error_at(&text, "preset = \"pid\"", 0, "unknown controller preset `pid`");
+}

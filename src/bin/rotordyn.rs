@@ -24,6 +24,7 @@ use num_complex::Complex64;
 use rotordyn::error::{Compact, compact_numbers};
 use rotordyn::limits;
 use rotordyn::post::{Ellipse, Orbit, Peak, Spectrum, Window};
+use rotordyn::analysis::Sensitivity;
 use rotordyn::{
     Campbell, CampbellDiagram, Dof, EigenSolver, HarmonicResponse, Modal, ModalSolution, ModelFile,
     RayleighBasis, RayleighDamping, Rotor, StaticSolution, StaticSupportModel, Statics,
@@ -122,6 +123,20 @@ enum Command {
         /// and supports (actuators and sensors), in increasing order.
         #[arg(long = "node", value_name = "K")]
         nodes: Vec<usize>,
+    },
+    /// ISO 14839-3 sensitivity functions of every AMB axis (loop broken there, all others
+    /// closed) with their peaks, zones and margins, and the closed loop's stability, with the
+    /// model's [rayleigh_damping] if any.
+    Sensitivity {
+        /// The model file (TOML), with at least one magnetic bearing.
+        model: PathBuf,
+        /// Spin speed [rad/s] (negative: about -z).
+        #[arg(long, value_name = "W", value_parser = spin_speed, allow_hyphen_values = true)]
+        speed: f64,
+        /// N log-spaced frequencies from START to STOP [rad/s], both included, 0 < START <
+        /// STOP.
+        #[arg(long, value_name = "START:STOP:N", default_value = "10:100000:500", value_parser = frequency_range)]
+        frequencies: Speeds,
     },
     /// Time response at constant speed under the model's gravity, [[unbalance]],
     /// [[thermal_moment]] and [rayleigh_damping]: static part, orbits and spectra per node.
@@ -319,32 +334,42 @@ fn mode_count(text: &str) -> Result<usize, String> {
 #[derive(Debug, Clone)]
 struct Speeds(Vec<f64>);
 
-/// `START:STOP:N`: N equally spaced speeds from START to STOP, both included.
-fn speed_range(text: &str) -> Result<Speeds, String> {
+/// `START:STOP:N` split and checked: START and STOP by `number`, N from 1 to [`MAX_SPEEDS`],
+/// START < STOP when N > 1.
+fn range_parts(
+    text: &str,
+    number: fn(&str) -> Result<f64, String>,
+) -> Result<(f64, f64, usize), String> {
     let parts: Vec<&str> = text.split(':').collect();
     let [start, stop, n] = parts[..] else {
         return Err(format!(
             "`{text}` is not START:STOP:N (three fields separated by `:`, e.g. 0:1000:51)"
         ));
     };
-    let number = |what: &str, field: &str| spin_speed(field).map_err(|e| format!("{what} {e}"));
-    let (start, stop) = (number("START", start)?, number("STOP", stop)?);
+    let field = |what: &str, field: &str| number(field).map_err(|e| format!("{what} {e}"));
+    let (start, stop) = (field("START", start)?, field("STOP", stop)?);
     let n = match n.trim().parse::<usize>() {
         Ok(n) if n >= 1 => n,
         _ => return Err(format!("N `{n}` is not an integer >= 1")),
     };
     if n > MAX_SPEEDS {
-        return Err(format!("N = {n} speeds is too many (at most {MAX_SPEEDS})"));
+        return Err(format!("N = {n} values is too many (at most {MAX_SPEEDS})"));
     }
-    if n == 1 {
-        return Ok(Speeds(vec![start]));
-    }
-    if start >= stop {
+    if n > 1 && start >= stop {
         return Err(format!(
             "START ({}) must be less than STOP ({}) when N > 1",
             Compact(start),
             Compact(stop)
         ));
+    }
+    Ok((start, stop, n))
+}
+
+/// `START:STOP:N`: N equally spaced speeds from START to STOP, both included.
+fn speed_range(text: &str) -> Result<Speeds, String> {
+    let (start, stop, n) = range_parts(text, spin_speed)?;
+    if n == 1 {
+        return Ok(Speeds(vec![start]));
     }
     let step = (stop - start) / (n - 1) as f64;
     if !step.is_finite() {
@@ -361,6 +386,26 @@ fn speed_range(text: &str) -> Result<Speeds, String> {
                     stop
                 } else {
                     start + step * i as f64
+                }
+            })
+            .collect(),
+    ))
+}
+
+/// `START:STOP:N`: N log-spaced frequencies from START to STOP, both included, START > 0.
+fn frequency_range(text: &str) -> Result<Speeds, String> {
+    let (start, stop, n) = range_parts(text, positive_number)?;
+    if n == 1 {
+        return Ok(Speeds(vec![start]));
+    }
+    let ratio = stop / start;
+    Ok(Speeds(
+        (0..n)
+            .map(|i| {
+                if i + 1 == n {
+                    stop
+                } else {
+                    start * ratio.powf(i as f64 / (n - 1) as f64)
                 }
             })
             .collect(),
@@ -942,6 +987,128 @@ fn response_node_output(
     })
 }
 
+#[derive(Serialize)]
+struct SensitivityOutput {
+    /// The model file, as given on the command line.
+    model: String,
+    speed: f64,
+    damping: Option<DampingOutput>,
+    /// The closed loop's stability (modal analysis with the same damping; `complete` false if
+    /// the model is large enough for the shift-invert solver, which sees the lowest modes only).
+    closed_loop_stable: bool,
+    closed_loop_complete: bool,
+    closed_loop_max_real_part: Option<f64>,
+    /// The worst zone over the axes, or null if the closed loop is unstable (ISO 14839-3 does
+    /// not apply).
+    zone: Option<&'static str>,
+    frequencies: Vec<f64>,
+    axes: Vec<SensitivityAxisOutput>,
+}
+
+#[derive(Serialize)]
+struct SensitivityAxisOutput {
+    support: usize,
+    node: usize,
+    sensor_node: usize,
+    axis: &'static str,
+    peak: f64,
+    peak_db: f64,
+    peak_frequency: f64,
+    /// Null if the closed loop is unstable.
+    zone: Option<&'static str>,
+    phase_margins: Vec<MarginOutput>,
+    gain_margins: Vec<MarginOutput>,
+    /// |S| and arg S [deg] per frequency.
+    magnitude: Vec<f64>,
+    phase_deg: Vec<f64>,
+}
+
+/// A crossing of L: its frequency [rad/s] and margin (phase [deg] or gain factor).
+#[derive(Serialize)]
+struct MarginOutput {
+    frequency: f64,
+    margin: f64,
+}
+
+fn sensitivity_output(
+    model: &Path,
+    speed: f64,
+    frequencies: &[f64],
+) -> Result<SensitivityOutput, Failure> {
+    let (file, rotor) = load(model)?;
+    if !rotor.supports().iter().any(|s| s.support.dynamics().is_some()) {
+        return Err(Failure::Input(format!(
+            "{}: the model has no [[magnetic_bearing]]: no control loop to analyse",
+            model.display()
+        )));
+    }
+    let what = "sensitivity analysis";
+    let analysis_error = analysis(what, model);
+    let damping = file.rayleigh_damping(&rotor).map_err(&analysis_error)?;
+    let c = damping
+        .map(|(d, basis)| d.matrix(&rotor, basis))
+        .transpose()
+        .map_err(&analysis_error)?;
+    let mut sensitivity = Sensitivity::new(&rotor, speed).map_err(&analysis_error)?;
+    let mut modal = Modal::new(&rotor).speed(speed);
+    if let Some(c) = &c {
+        sensitivity = sensitivity.damping(c).map_err(&analysis_error)?;
+        modal = modal.damping(c);
+    }
+    let solution = sensitivity.solve(frequencies).map_err(&analysis_error)?;
+    let stability = modal.solve().map_err(&analysis_error)?.stability;
+    let zone = |z: rotordyn::analysis::Zone| stability.stable.then_some(z.name());
+    let margins = |key: &str, list: &[rotordyn::analysis::Crossing]| {
+        list.iter()
+            .enumerate()
+            .map(|(i, c)| {
+                Ok(MarginOutput {
+                    frequency: num(&format!("{key}[{i}].frequency"), c.frequency)?,
+                    margin: num(&format!("{key}[{i}].margin"), c.margin)?,
+                })
+            })
+            .collect::<Result<Vec<_>, NonFinite>>()
+    };
+    let output = || -> Result<SensitivityOutput, NonFinite> {
+        Ok(SensitivityOutput {
+            model: model.display().to_string(),
+            speed,
+            damping: damping.map(damping_output).transpose()?,
+            closed_loop_stable: stability.stable,
+            closed_loop_complete: stability.complete,
+            closed_loop_max_real_part: max_real_part(
+                "closed_loop_max_real_part",
+                stability.max_real_part,
+            )?,
+            zone: zone(solution.zone()),
+            frequencies: nums("frequencies", frequencies)?,
+            axes: solution
+                .axes
+                .iter()
+                .enumerate()
+                .map(|(k, a)| {
+                    let key = format!("axes[{k}]");
+                    Ok(SensitivityAxisOutput {
+                        support: a.support,
+                        node: a.node,
+                        sensor_node: a.sensor_node,
+                        axis: a.axis.name(),
+                        peak: num(&format!("{key}.peak"), a.peak)?,
+                        peak_db: num(&format!("{key}.peak_db"), a.peak_db())?,
+                        peak_frequency: a.peak_frequency,
+                        zone: zone(a.zone),
+                        phase_margins: margins(&format!("{key}.phase_margins"), &a.phase_margins)?,
+                        gain_margins: margins(&format!("{key}.gain_margins"), &a.gain_margins)?,
+                        magnitude: a.sensitivity.iter().map(|s| s.norm()).collect(),
+                        phase_deg: a.sensitivity.iter().map(|s| s.arg().to_degrees()).collect(),
+                    })
+                })
+                .collect::<Result<_, _>>()?,
+        })
+    };
+    output().map_err(non_finite(what, model))
+}
+
 fn damping_output(
     (damping, basis): (RayleighDamping, RayleighBasis),
 ) -> Result<DampingOutput, NonFinite> {
@@ -1355,6 +1522,7 @@ enum Output {
     Campbell(CampbellOutput),
     Unbalance(UnbalanceOutput),
     Transient(TransientOutput),
+    Sensitivity(SensitivityOutput),
 }
 
 /// Runs the command: its output, or what went wrong.
@@ -1423,6 +1591,11 @@ fn run(command: &Command) -> Result<Output, Failure> {
             nodes,
         } => Output::Unbalance(unbalance_output(model, &speeds.0, nodes)?),
         Command::Transient(args) => Output::Transient(transient_output(args)?),
+        Command::Sensitivity {
+            model,
+            speed,
+            frequencies,
+        } => Output::Sensitivity(sensitivity_output(model, *speed, &frequencies.0)?),
     })
 }
 

@@ -62,10 +62,15 @@ pub struct ActuatorEntry {
 }
 
 /// A `controller` table of a magnetic bearing: the setters of [`ControllerBuilder`], each
-/// optional with the builder's default.
+/// optional with the builder's default, or with the value of a named `preset`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerEntry {
+    /// A named controller whose values the other keys change: `"paper_table1"`
+    /// ([`Controller::paper_table1`], as printed) or `"paper_retuned"`
+    /// ([`Controller::paper_retuned`], kd = 5·10⁻⁴ s); default none (the builder's defaults).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<String>,
     /// Sensor gain P1 \[V/m\]; default 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sensor_gain: Option<f64>,
@@ -147,9 +152,23 @@ impl ControllerEntry {
             (self.delay_time, ControllerBuilder::delay_time),
             (self.delay_coefficient, ControllerBuilder::delay_coefficient),
         ];
+        let start = match self.preset.as_deref() {
+            None => Controller::builder(),
+            Some("paper_table1") => Controller::paper_table1().to_builder(),
+            Some("paper_retuned") => Controller::paper_retuned().to_builder(),
+            Some(other) => {
+                return Err(FileError::at(
+                    path.key("preset"),
+                    format!(
+                        "unknown controller preset `{other}` (known: `paper_table1`, \
+                         `paper_retuned`)"
+                    ),
+                ));
+            }
+        };
         setters
             .into_iter()
-            .fold(Controller::builder(), |b, (value, set)| match value {
+            .fold(start, |b, (value, set)| match value {
                 Some(v) => set(b, v),
                 None => b,
             })
