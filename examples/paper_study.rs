@@ -456,13 +456,27 @@ fn main() -> Res<()> {
                     "stable".to_string()
                 } else {
                     format!(
-                        "UNSTABLE: the {} {} mode at {:.0} rad/s grows (ζ = {:.4}); the time response integrates frozen coefficients",
-                        least.class.name(),
-                        least.whirl.name(),
-                        least.eigenvalue.im,
-                        least.damping_ratio
+                        "UNSTABLE: {}; the time response integrates frozen coefficients",
+                        s.unstable_modes
+                            .iter()
+                            .map(|m| format!(
+                                "the {} {} mode at {:.0} rad/s grows (Re λ = {:+.1} 1/s, ζ = {:.4})",
+                                m.class.name(),
+                                m.whirl.name(),
+                                m.eigenvalue.im,
+                                m.eigenvalue.re,
+                                m.damping_ratio
+                            ))
+                            .collect::<Vec<_>>()
+                            .join(", ")
                     )
                 },
+                "unstable_modes": s.unstable_modes.iter().map(|m| json!({
+                    "eigenvalue_1_s": {"re": m.eigenvalue.re, "im": m.eigenvalue.im},
+                    "damping_ratio": m.damping_ratio,
+                    "class": m.class.name(),
+                    "whirl": m.whirl.name(),
+                })).collect::<Vec<_>>(),
                 "max_real_part_1_s": s.exact_max_real_part,
                 "least_damped": {
                     "eigenvalue_1_s": {"re": least.eigenvalue.re, "im": least.eigenvalue.im},

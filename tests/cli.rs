@@ -1355,9 +1355,7 @@ fn retuned_paper_rotor() -> TempModel {
         .join("\n");
     TempModel::new(
         "retuned-paper",
-        &format!(
-            "{text}\n[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.01\nsupport_frequency = 838.0\n"
-        ),
+        &format!("{text}\n[rayleigh_damping]\nxi1 = 0.01\nxi2 = 0.01\nsupport_frequency = 838.0\n"),
     )
 }
 
@@ -1372,7 +1370,11 @@ fn sensitivity_is_the_library_s_with_zones_for_a_stable_loop_only() {
         "--frequencies",
         "10:1e5:300",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let json: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(json["closed_loop_stable"], true);
     let frequencies = numbers(&json["frequencies"]);
@@ -1415,7 +1417,14 @@ fn sensitivity_is_the_library_s_with_zones_for_a_stable_loop_only() {
         "no [[magnetic_bearing]]",
     );
     assert_fails(
-        &["sensitivity", jeffcott, "--speed", "100", "--frequencies", "0:10:5"],
+        &[
+            "sensitivity",
+            jeffcott,
+            "--speed",
+            "100",
+            "--frequencies",
+            "0:10:5",
+        ],
         2,
         "START `0` is not > 0",
     );

@@ -1997,8 +1997,14 @@ fn controller_presets_are_named_and_their_values_can_be_changed() {
         .coefficients(838.0)
         .unwrap()
     };
-    assert_eq!(preset("preset = \"paper_table1\""), of(Controller::paper_table1()));
-    assert_eq!(preset("preset = \"paper_retuned\""), of(Controller::paper_retuned()));
+    assert_eq!(
+        preset("preset = \"paper_table1\""),
+        of(Controller::paper_table1())
+    );
+    assert_eq!(
+        preset("preset = \"paper_retuned\""),
+        of(Controller::paper_retuned())
+    );
     let faster = Controller::paper_retuned()
         .to_builder()
         .amplifier_time_constant(5e-5)
@@ -2009,5 +2015,10 @@ fn controller_presets_are_named_and_their_values_can_be_changed() {
         of(faster)
     );
     let text = replace_nth(VALID, "kd = 2e-3", "kd = 2e-3\npreset = \"pid\"", 0);
-    assert_error_at(&text, "preset = \"pid\"", 0, "unknown controller preset `pid`");
+    assert_error_at(
+        &text,
+        "preset = \"pid\"",
+        0,
+        "unknown controller preset `pid`",
+    );
 }

@@ -42,6 +42,11 @@ fn check_case(s: &CaseSummary) {
             assert!(s.exact_max_real_part > 0.0);
             assert!(s.least_damped.damping_ratio < 0.0);
             assert_eq!(s.least_damped.class, ModeClass::RigidCylindrical);
+            assert!(
+                s.unstable_modes.len() >= 2,
+                "the forward and backward bounce"
+            );
+            assert!(s.unstable_modes.iter().all(|m| m.eigenvalue.re > 0.0));
             assert_eq!(s.sensitivity_zone, None, "no zone for an unstable loop");
             assert!(s.frozen_peak_to_peak.is_none());
         }
@@ -50,6 +55,7 @@ fn check_case(s: &CaseSummary) {
         // are the same harmonic one, E6).
         Variant::Exact => {
             assert!(s.exact_max_real_part < -30.0, "{s:?}");
+            assert!(s.unstable_modes.is_empty());
             assert!(s.sensitivity_zone.unwrap() <= Zone::C);
             let frozen = s.frozen_peak_to_peak.unwrap();
             for k in 0..2 {

@@ -1,4 +1,5 @@
-//! Sensitivity functions of the AMB control loops, ISO 14839-3 (docs/theory.md §9).
+//! Sensitivity functions of the AMB control loops, ISO 14839-3 (docs/theory.md §6,
+//! *AMB loop engineering*).
 //!
 //! For each controlled axis of a support with internal dynamics (a magnetic bearing), the loop
 //! is broken at that axis with every other loop closed, on the flexible rotor with its

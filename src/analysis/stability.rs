@@ -1,5 +1,5 @@
 //! Stability report: the least-damped modes of a modal analysis, each with its class
-//! (docs/theory.md §9).
+//! (docs/theory.md §6, *Mode classes*).
 //!
 //! [`Modal::stability_report`] solves the modal problem as configured (the same supports,
 //! damping and speed as the response it accompanies: pass the response's damping matrix) and

@@ -21,10 +21,10 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use num_complex::Complex64;
+use rotordyn::analysis::Sensitivity;
 use rotordyn::error::{Compact, compact_numbers};
 use rotordyn::limits;
 use rotordyn::post::{Ellipse, Orbit, Peak, Spectrum, Window};
-use rotordyn::analysis::Sensitivity;
 use rotordyn::{
     Campbell, CampbellDiagram, Dof, EigenSolver, HarmonicResponse, Modal, ModalSolution, ModelFile,
     RayleighBasis, RayleighDamping, Rotor, StaticSolution, StaticSupportModel, Statics,
@@ -1036,7 +1036,11 @@ fn sensitivity_output(
     frequencies: &[f64],
 ) -> Result<SensitivityOutput, Failure> {
     let (file, rotor) = load(model)?;
-    if !rotor.supports().iter().any(|s| s.support.dynamics().is_some()) {
+    if !rotor
+        .supports()
+        .iter()
+        .any(|s| s.support.dynamics().is_some())
+    {
         return Err(Failure::Input(format!(
             "{}: the model has no [[magnetic_bearing]]: no control loop to analyse",
             model.display()

@@ -39,8 +39,8 @@
 //! runs the exact loop end to end with the retuned controller, which is stable in every case.
 
 use crate::analysis::{
-    HarmonicResponse, Modal, ModeClass, Sensitivity, StaticSupportModel, SupportDynamics,
-    TimeHistory, TimeResponse, Whirl, Zone,
+    ClassifiedMode, HarmonicResponse, Modal, ModeClass, Sensitivity, StaticSupportModel,
+    SupportDynamics, TimeHistory, TimeResponse, Whirl, Zone,
 };
 use crate::damping::{RayleighBasis, RayleighDamping};
 use crate::error::Result;
@@ -124,9 +124,9 @@ impl Default for StudySettings {
     }
 }
 
-/// The least-damped mode of the exact closed loop, with the response's damping.
+/// A mode of the exact closed loop, with the response's damping.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LeastDamped {
+pub struct LoopMode {
     /// Eigenvalue λ \[1/s\].
     pub eigenvalue: num_complex::Complex64,
     /// Damping ratio ζ \[-\] (negative: unstable).
@@ -135,6 +135,17 @@ pub struct LeastDamped {
     pub class: ModeClass,
     /// Its whirl.
     pub whirl: Whirl,
+}
+
+impl LoopMode {
+    fn of(mode: &ClassifiedMode) -> Self {
+        Self {
+            eigenvalue: mode.eigenvalue(),
+            damping_ratio: mode.damping_ratio(),
+            class: mode.class,
+            whirl: mode.whirl(),
+        }
+    }
 }
 
 /// The summary of one case (SI units; per direction `[x, y]`).
@@ -160,7 +171,9 @@ pub struct CaseSummary {
     /// Rayleigh damping \[1/s\] (> 0: unstable).
     pub exact_max_real_part: f64,
     /// The least-damped mode of the exact closed loop (with the response's damping).
-    pub least_damped: LeastDamped,
+    pub least_damped: LoopMode,
+    /// Every unstable mode of the exact closed loop (Re λ > 0), least damped first.
+    pub unstable_modes: Vec<LoopMode>,
     /// Largest ISO 14839-3 sensitivity peak |S| over the four AMB axes \[-\].
     pub sensitivity_peak: f64,
     /// Frequency of that peak \[rad/s\].
@@ -267,7 +280,7 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
     let report = Modal::new(&rotor)
         .speed(speed)
         .damping(&c)
-        .stability_report(1)?;
+        .stability_report(12)?;
     let least = report.least_damped().ok_or(crate::Error::Numerical {
         what: "paper study",
         reason: "the closed loop has no oscillatory mode".into(),
@@ -292,12 +305,8 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
         harmonic_amplitude: [q[Dof::X.global(node)].norm(), q[Dof::Y.global(node)].norm()],
         static_displacement: history.static_displacement[0],
         exact_max_real_part: report.stability.max_real_part,
-        least_damped: LeastDamped {
-            eigenvalue: least.eigenvalue(),
-            damping_ratio: least.damping_ratio(),
-            class: least.class,
-            whirl: least.whirl(),
-        },
+        least_damped: LoopMode::of(least),
+        unstable_modes: report.unstable_modes().map(LoopMode::of).collect(),
         sensitivity_peak: worst.peak,
         sensitivity_peak_frequency: worst.peak_frequency,
         sensitivity_zone: report.stability.stable.then_some(worst.zone),

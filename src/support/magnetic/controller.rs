@@ -83,7 +83,7 @@ impl Controller {
     /// derivative action, lagged by the filter, the amplifier and the delay, damps it
     /// negatively). This retuned loop is stable in all 16 cases of the paper study and keeps
     /// the sensitivity peaks in ISO 14839-3 zones A–C; the evidence (eigenvalues, mode classes,
-    /// margins, |S| zones per case) is in docs/theory.md §9. It changes the synchronous
+    /// margins, |S| zones per case) is in docs/theory.md §6 (*A stable preset*). It changes the synchronous
     /// response: K_amb(838 rad/s) = 9.05·10⁶ N/m and C_amb = 5.46·10³ N·s/m at 3 A, against
     /// 1.43·10⁷ N/m and 3.01·10⁴ N·s/m as printed.
     pub fn paper_retuned() -> Self {
