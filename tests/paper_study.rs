@@ -58,8 +58,8 @@ fn check_case(s: &CaseSummary) {
             assert!(s.unstable_modes.is_empty());
             assert!(s.sensitivity_zone.unwrap() <= Zone::C);
             let frozen = s.frozen_peak_to_peak.unwrap();
-            for k in 0..2 {
-                assert!((frozen[k] - s.peak_to_peak[k]).abs() < 0.01 * s.peak_to_peak[k]);
+            for (frozen, exact) in frozen.iter().zip(&s.peak_to_peak) {
+                assert!((frozen - exact).abs() < 0.01 * exact);
             }
         }
     }
