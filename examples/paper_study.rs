@@ -14,7 +14,8 @@
 //!   `exact`): `<study>_<variant>_history` (X and Y at the disk node, last 5 revolutions),
 //!   `<study>_<variant>_orbit` and `<study>_<variant>_spectrum` (Figs. 10–18), and for the
 //!   exact variant `<study>_exact_vs_frozen_orbit` (the exact loop against the frozen
-//!   coefficients of the same controller);
+//!   coefficients of the same controller and against the controller sampled at 10 kHz with a
+//!   one-sample delay);
 //! - `sensitivity_printed` and `sensitivity_retuned`: ISO 14839-3 sensitivity |S(jω)| of the
 //!   four AMB axes at 3 A, 838 rad/s, with the printed and the retuned controller;
 //! - `summary.json` and `summary.csv`: per case the variant, bias current, speed, ambient,
@@ -206,7 +207,7 @@ fn exact_vs_frozen(out: &Path, study: &str, results: &[&CaseResult]) -> Res<()> 
     let um = 1e6;
     let mut orbit = Figure::new(
         format!(
-            "Orbits, {} study: exact loop vs frozen",
+            "Orbits, {} study: exact loop, frozen, sampled",
             study.replace('_', " ")
         ),
         "x [µm]",
@@ -218,6 +219,7 @@ fn exact_vs_frozen(out: &Path, study: &str, results: &[&CaseResult]) -> Res<()> 
         for (tag, h, dashed) in [
             ("exact", Some(&r.history), false),
             ("frozen", r.frozen.as_ref(), true),
+            ("sampled 10 kHz", r.sampled.as_ref(), true),
         ] {
             let Some(h) = h else { continue };
             let keep = (std::f64::consts::TAU / h.speed.abs() / h.sample_interval) as usize;
@@ -495,6 +497,20 @@ fn main() -> Res<()> {
                 "peak_to_peak_m": {"x": p[0], "y": p[1]},
                 "orbit_centre_m": s.frozen_orbit_centre.map(|c| json!({"x": c[0], "y": c[1]})),
             })),
+            "sampled_run": s.sampled_peak_to_peak.map(|p| {
+                let growth = s.sampled_growth.unwrap_or(1.0);
+                json!({
+                    "sampling_period_s": study::SAMPLING_PERIOD,
+                    "delay_samples": 1,
+                    "peak_to_peak_m": {"x": p[0], "y": p[1]},
+                    "growth_last_over_first_5_revolutions": growth,
+                    "verdict": if growth < 1.01 {
+                        "steady"
+                    } else {
+                        "GROWING: the loop sampled at 10 kHz with one sample of delay is unstable here; its peak-to-peak is no steady state"
+                    },
+                })
+            }),
             "mean_rotor_temperature_C": s.mean_rotor_temperature,
             "max_rotor_temperature_C": s.max_rotor_temperature,
             "warnings": s.warnings,

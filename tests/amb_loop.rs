@@ -2,7 +2,7 @@
 //! and the Nyquist criterion, the stability report's mode classes and eigenvalue sensitivities
 //! against finite differences, and the retuned controller preset.
 
-use crate::common::assert_rel;
+use crate::common::{assert_rel, one_mass};
 use rotordyn::analysis::{ModeClass, Sensitivity, Zone};
 use rotordyn::damping::{RayleighBasis, RayleighDamping};
 use rotordyn::support::AxisDynamics;
@@ -13,22 +13,6 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
         .collect()
-}
-
-/// One mass on one magnetic bearing: node 0 of a single stiff element free in x and y only
-/// (rotations and node 1 fixed), so that the plant is the scalar 1/(m s² + k + k_x).
-fn one_mass(controller: Controller) -> (Rotor, MagneticBearing) {
-    let amb = MagneticBearing::new(Actuator::paper_table1(), 3.0, controller).unwrap();
-    let steel = Material::paper_steel();
-    let rotor = RotorBuilder::new()
-        .shaft(ShaftSegment::solid(0.3, 0.02, &steel))
-        .point_mass(0, PointMass::new(3.0))
-        .support(0, amb.clone())
-        .constrain(0, &[Dof::ThetaX, Dof::ThetaY])
-        .constrain(1, &[Dof::X, Dof::Y, Dof::ThetaX, Dof::ThetaY])
-        .build()
-        .unwrap();
-    (rotor, amb)
 }
 
 #[test]

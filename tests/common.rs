@@ -161,3 +161,23 @@ pub fn assert_compact_numbers(text: &str) {
         .unwrap_or(0);
     assert!(longest <= 20, "a number of {longest} digits in {text:?}");
 }
+
+/// One mass on one magnetic bearing: node 0 of a single stiff element free in x and y only
+/// (rotations and node 1 fixed), so that the plant is the scalar 1/(m s² + k + k_x).
+pub fn one_mass(
+    controller: rotordyn::support::magnetic::Controller,
+) -> (rotordyn::Rotor, rotordyn::MagneticBearing) {
+    use rotordyn::support::magnetic::Actuator;
+    use rotordyn::*;
+    let amb = MagneticBearing::new(Actuator::paper_table1(), 3.0, controller).unwrap();
+    let steel = Material::paper_steel();
+    let rotor = RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.3, 0.02, &steel))
+        .point_mass(0, PointMass::new(3.0))
+        .support(0, amb.clone())
+        .constrain(0, &[Dof::ThetaX, Dof::ThetaY])
+        .constrain(1, &[Dof::X, Dof::Y, Dof::ThetaX, Dof::ThetaY])
+        .build()
+        .unwrap();
+    (rotor, amb)
+}

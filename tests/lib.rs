@@ -27,6 +27,7 @@ mod pinned_outputs;
 mod plot;
 mod post;
 mod properties;
+mod sampled_control;
 mod statics;
 mod thermal_moments;
 mod thermal_solver;

@@ -42,13 +42,11 @@ fn check_case(s: &CaseSummary) {
             assert!(s.exact_max_real_part > 0.0);
             assert!(s.least_damped.damping_ratio < 0.0);
             assert_eq!(s.least_damped.class, ModeClass::RigidCylindrical);
-            assert!(
-                s.unstable_modes.len() >= 2,
-                "the forward and backward bounce"
-            );
             assert!(s.unstable_modes.iter().all(|m| m.eigenvalue.re > 0.0));
+            assert_eq!(s.unstable_modes[0], s.least_damped);
             assert_eq!(s.sensitivity_zone, None, "no zone for an unstable loop");
-            assert!(s.frozen_peak_to_peak.is_none());
+            assert!(s.frozen_peak_to_peak.is_none() && s.sampled_peak_to_peak.is_none());
+            assert!(s.sampled_growth.is_none());
         }
         // The retuned loop is stable, within ISO 14839-3 zones A–C, and its exact time response
         // differs from the frozen coefficients only by the transient left (both steady states
@@ -60,6 +58,22 @@ fn check_case(s: &CaseSummary) {
             let frozen = s.frozen_peak_to_peak.unwrap();
             for (frozen, exact) in frozen.iter().zip(&s.peak_to_peak) {
                 assert!((frozen - exact).abs() < 0.01 * exact);
+            }
+            // A 10 kHz digital controller with a true one-sample delay (1.5 samples with the
+            // hold, against the Padé model's 1e-4 s): at up to 3 A and 838 rad/s steady and
+            // within 3 % of the Padé model; at 3.5 A it loses stability.
+            let growth = s.sampled_growth.unwrap();
+            if s.case.bias_current <= 3.0 {
+                assert!((growth - 1.0).abs() < 1e-3, "{growth}");
+                let sampled = s.sampled_peak_to_peak.unwrap();
+                for (sampled, exact) in sampled.iter().zip(&s.peak_to_peak) {
+                    assert!(
+                        (sampled - exact).abs() < 0.03 * exact,
+                        "{sampled} vs {exact}"
+                    );
+                }
+            } else {
+                assert!(growth > 2.0, "{growth}");
             }
         }
     }

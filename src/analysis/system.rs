@@ -17,12 +17,15 @@ use crate::model::{Dof, DofSelection, GlobalMatrix, Rotor, SupportAt};
 use num_complex::Complex64;
 
 /// How one support enters an evaluation of the system.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub(crate) enum SupportEvaluation {
     /// Coefficients K(ω), C(ω) at this frequency \[rad/s\].
     At(f64),
     /// Exact internal dynamics coupled as extra states (requires [`crate::Support::dynamics`]).
     Dynamic,
+    /// These internal dynamics per axis instead of the support's own (with its actuator
+    /// stiffness): the analog part of a sampled support.
+    Given(Box<[crate::support::AxisDynamics; 2]>),
 }
 
 /// The support part of one evaluation: stiffness and damping entries on the free DOFs, and the
@@ -300,8 +303,12 @@ pub(crate) fn support_terms(
                 let c = s.damping_entries(&coef.damping);
                 terms.damping.extend(c.into_iter().filter_map(on_free));
             }
-            SupportEvaluation::Dynamic => {
-                let axes = s.support.dynamics().ok_or(Error::Numerical {
+            how @ (SupportEvaluation::Dynamic | SupportEvaluation::Given(_)) => {
+                let axes = match how {
+                    SupportEvaluation::Given(axes) => Some(*axes),
+                    _ => s.support.dynamics(),
+                }
+                .ok_or(Error::Numerical {
                     what: "exact support model",
                     reason: format!("the support at node {} has no internal dynamics", s.node),
                 })?;

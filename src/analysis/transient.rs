@@ -26,13 +26,17 @@
 //!     integrated by the [`Trapezoidal`] rule (Newmark average acceleration's first-order
 //!     counterpart: both are exact at `ω_h = (2/Δt) tan(ωΔt/2)`; Newmark's γ, β do not apply).
 //!     Other supports enter at their coefficients at Ω.
+//!   - [`Sampled`](SupportDynamics::Sampled): supports with a digital form (magnetic bearings)
+//!     as their digital controller sampled every T with a zero-order hold and a true delay of
+//!     whole samples, driving their analog part (the amplifier), integrated with the rotor by
+//!     the trapezoidal rule at a step that divides T (docs/theory.md §6, *Sampled control*).
 //!
 //! The time step defaults to the paper's `Δt = 2π / (1024 Ω)`. Only the free lateral DOFs are
 //! integrated (axial motion is decoupled). The [`TimeHistory`] holds the translations x, y of
 //! the output nodes and, with [`TimeResponse::record_rotations`], their rotations θx, θy.
 
 use super::statics::{StaticSupportModel, Statics};
-use super::system::{SupportEvaluation, support_terms};
+use super::system::{SupportEvaluation, SupportTerms, support_terms};
 use crate::error::{Error, Result, non_negative, positive};
 use crate::integrate::{HarmonicLoad, Load, Newmark, NewmarkState, NoHook};
 use crate::integrate::{Trapezoidal, TrapezoidalState};
@@ -48,7 +52,7 @@ use std::f64::consts::TAU;
 const MAX_STEPS: f64 = 1e12;
 
 /// How supports enter the time integration of [`TimeResponse`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum SupportDynamics {
     /// Coefficients `K(Ω)`, `C(Ω)` frozen at the spin speed (the paper's treatment), integrated
     /// by Newmark-β.
@@ -57,6 +61,18 @@ pub enum SupportDynamics {
     /// integrated by the trapezoidal rule. The default.
     #[default]
     Exact,
+    /// Supports with a digital form ([`Support::sampled`](crate::Support::sampled): magnetic
+    /// bearings) as that digital controller, sampling its sensor every `period` \[s\] from
+    /// t = 0, its output held (zero-order hold) and applied after a true delay of
+    /// `delay_samples` whole samples, driving its analog part (the amplifier); the rotor, the
+    /// analog parts and any other exact support integrated by the trapezoidal rule with a time
+    /// step that divides the period ([`TimeResponse::step_size`]). Starts at rest.
+    Sampled {
+        /// Sampling period T \[s\].
+        period: f64,
+        /// Delay of the output in samples (0: applied at the instant it is computed).
+        delay_samples: usize,
+    },
 }
 
 /// Initial state of the dynamic part `q_d` of a [`TimeResponse`].
@@ -345,12 +361,26 @@ impl<'a> TimeResponse<'a> {
         self
     }
 
-    /// The time step Δt \[s\] in use.
+    /// The time step Δt \[s\] in use: the explicit one or 2π/(N |Ω|), and under
+    /// [`SupportDynamics::Sampled`] the largest step not above it that divides the sampling
+    /// period, T/⌈T/Δt⌉.
     ///
     /// # Errors
     /// An explicit step that is not finite and positive; without one, a zero or non-finite
-    /// speed or zero steps per revolution.
+    /// speed or zero steps per revolution; a sampling period that is not finite and positive.
     pub fn step_size(&self) -> Result<f64> {
+        let dt = self.nominal_step()?;
+        match self.dynamics {
+            SupportDynamics::Sampled { period, .. } => {
+                let period = positive("time response: sampling period", period)?;
+                Ok(period / (period / dt).ceil().max(1.0))
+            }
+            _ => Ok(dt),
+        }
+    }
+
+    /// The explicit step or 2π/(N |Ω|).
+    fn nominal_step(&self) -> Result<f64> {
         match self.time_step {
             Some(dt) => positive("time response: time step", dt),
             None => {
@@ -493,8 +523,44 @@ impl<'a> TimeResponse<'a> {
                 let mut state = newmark.start(load)?;
                 run.record(&mut state).map_err(|e| diverged(e, n))?;
             }
+            SupportDynamics::Sampled {
+                period,
+                delay_samples,
+            } => {
+                if self.start == TransientStart::SteadyState {
+                    return Err(Error::InvalidParameter {
+                        field: "time response: start".into(),
+                        value: 0.0,
+                        reason: "a sampled controller starts at rest (TransientStart::Rest)",
+                    });
+                }
+                let (terms, channels) = self.sampled_terms(&free, period, delay_samples)?;
+                let (e, a) = self.first_order(&free, &terms)?;
+                let trapezoidal = Trapezoidal::new(&e, &a)?
+                    .time_step(dt)
+                    .divergence_bound(self.bound, 0..n);
+                let load = SampledLoad {
+                    rows: channels.iter().map(|c| c.rows.clone()).collect(),
+                    held: vec![0.0; channels.len()],
+                    rotor: RotorLoad { offset: n, ..load },
+                };
+                let mut stepper = SampledStepper {
+                    state: trapezoidal.start(load)?,
+                    channels,
+                    per_sample: (period / dt).round().max(1.0) as usize,
+                    step: 0,
+                };
+                run.record(&mut stepper).map_err(|e| diverged(e, n))?;
+            }
             SupportDynamics::Exact => {
-                let (e, a) = self.first_order(&free)?;
+                let terms = support_terms(rotor, &free, |s| {
+                    if s.support.dynamics().is_some() {
+                        SupportEvaluation::Dynamic
+                    } else {
+                        SupportEvaluation::At(speed.abs())
+                    }
+                })?;
+                let (e, a) = self.first_order(&free, &terms)?;
                 let mut trapezoidal = Trapezoidal::new(&e, &a)?
                     .time_step(dt)
                     .divergence_bound(self.bound, 0..n);
@@ -584,7 +650,7 @@ impl<'a> TimeResponse<'a> {
                 "must be finite with 2β >= γ (unconditional stability, 2β ≥ γ ≥ 1/2)",
             );
         }
-        if self.dynamics == SupportDynamics::Exact && (gamma, beta) != (0.5, 0.25) {
+        if self.dynamics != SupportDynamics::Frozen && (gamma, beta) != (0.5, 0.25) {
             return invalid(
                 format!("parameters γ = {gamma}, β = {beta}"),
                 gamma,
@@ -670,20 +736,82 @@ impl<'a> TimeResponse<'a> {
         )
     }
 
-    /// The first-order system `E ẏ = A y` in `y = [q, q̇, z]` with the supports' internal
-    /// states (those without any at Ω). An exact support axis may have no state at all (an
-    /// ideal PD magnetic bearing); its feedthroughs `D`, `D_v` (force per sensor displacement
-    /// and velocity) arrive in `terms.stiffness` and `terms.damping` and enter the velocity
-    /// rows as `−(K_s)` and `−(C_s)`, like a linear bearing's coefficients.
-    fn first_order(&self, free: &DofSelection) -> Result<(GlobalMatrix, GlobalMatrix)> {
-        let [k, c, m] = self.structural(free)?;
-        let terms = support_terms(self.rotor, free, |s| {
-            if s.support.dynamics().is_some() {
-                SupportEvaluation::Dynamic
-            } else {
-                SupportEvaluation::At(self.speed.abs())
-            }
+    /// The supports of the sampled treatment: the analog parts of the sampled ones as internal
+    /// dynamics, the other exact ones as their own, the rest at Ω; and one digital channel per
+    /// sampled axis, in the order of the internal states.
+    fn sampled_terms(
+        &self,
+        free: &DofSelection,
+        period: f64,
+        delay_samples: usize,
+    ) -> Result<(SupportTerms, Vec<DigitalChannel>)> {
+        let rotor = self.rotor;
+        let sampled = rotor
+            .supports()
+            .iter()
+            .map(|s| s.support.sampled(period).transpose())
+            .collect::<Result<Vec<_>>>()?;
+        if sampled.iter().all(Option::is_none) {
+            return Err(Error::InvalidParameter {
+                field: "time response: sampled supports".into(),
+                value: period,
+                reason: "no support has a digital form (Support::sampled): use \
+                         SupportDynamics::Exact",
+            });
+        }
+        for axis in sampled.iter().flatten().flatten() {
+            axis.validate()?;
+        }
+        // The same decision as below, per support, without the index: its digital form.
+        let terms = support_terms(rotor, free, |s| match s.support.sampled(period) {
+            Some(Ok(axes)) => SupportEvaluation::Given(Box::new(axes.map(|a| a.analog))),
+            _ if s.support.dynamics().is_some() => SupportEvaluation::Dynamic,
+            _ => SupportEvaluation::At(self.speed.abs()),
         })?;
+        let n = free.len();
+        let mut channels = Vec::new();
+        let mut dynamic = terms.dynamics.iter();
+        let mut offset = 2 * n;
+        for (s, digital) in rotor.supports().iter().zip(sampled) {
+            if digital.is_none() && s.support.dynamics().is_none() {
+                continue;
+            }
+            for k in 0..2 {
+                let Some(axis) = dynamic.next() else {
+                    break;
+                };
+                if let Some(axes) = &digital {
+                    let a = &axes[k];
+                    let mut rows: Vec<(usize, f64)> = (0..a.input.len())
+                        .map(|i| (offset + i, a.input[i]))
+                        .collect();
+                    if let (Some(act), true) = (axis.actuator, a.feedthrough != 0.0) {
+                        rows.push((n + act, a.feedthrough));
+                    }
+                    channels.push(DigitalChannel::new(
+                        a.controller.clone(),
+                        axis.sensor,
+                        rows,
+                        delay_samples,
+                    ));
+                }
+                offset += axis.n_states();
+            }
+        }
+        Ok((terms, channels))
+    }
+
+    /// The first-order system `E ẏ = A y` in `y = [q, q̇, z]` with the supports' internal
+    /// states `terms` (those without any at Ω). An exact support axis may have no state at all
+    /// (an ideal PD magnetic bearing); its feedthroughs `D`, `D_v` (force per sensor
+    /// displacement and velocity) arrive in `terms.stiffness` and `terms.damping` and enter the
+    /// velocity rows as `−(K_s)` and `−(C_s)`, like a linear bearing's coefficients.
+    fn first_order(
+        &self,
+        free: &DofSelection,
+        terms: &SupportTerms,
+    ) -> Result<(GlobalMatrix, GlobalMatrix)> {
+        let [k, c, m] = self.structural(free)?;
         let n = free.len();
         let dim = 2 * n + terms.n_states();
         let mut e = Vec::with_capacity(2 * n + m.compute_nnz());
@@ -753,6 +881,103 @@ impl<L: Load> Load for RotorLoad<'_, L> {
                 *fi += self.global[g];
             }
         }
+    }
+}
+
+/// The load of the sampled treatment: the rotor's, and each digital channel's held output
+/// times its gains on its rows.
+struct SampledLoad<'f, L> {
+    rotor: RotorLoad<'f, L>,
+    /// Per channel, `(row, gain)`.
+    rows: Vec<Vec<(usize, f64)>>,
+    /// Per channel, the output held over the current sample.
+    held: Vec<f64>,
+}
+
+impl<L: Load> Load for SampledLoad<'_, L> {
+    fn load(&mut self, t: f64, f: &mut [f64]) {
+        self.rotor.load(t, f);
+        for (rows, &v) in self.rows.iter().zip(&self.held) {
+            for &(row, gain) in rows {
+                f[row] += gain * v;
+            }
+        }
+    }
+}
+
+/// One sampled axis: its discrete controller, state and delay line.
+struct DigitalChannel {
+    controller: crate::support::DiscreteController,
+    /// Free index of the sensor DOF, if not constrained.
+    sensor: Option<usize>,
+    /// `(row, gain)` of the held output in the first-order system.
+    rows: Vec<(usize, f64)>,
+    x: Vec<f64>,
+    next: Vec<f64>,
+    /// Outputs computed but not yet applied (`delay_samples` of them).
+    delay: std::collections::VecDeque<f64>,
+}
+
+impl DigitalChannel {
+    fn new(
+        controller: crate::support::DiscreteController,
+        sensor: Option<usize>,
+        rows: Vec<(usize, f64)>,
+        delay_samples: usize,
+    ) -> Self {
+        let n = controller.n_states();
+        let mut delay = std::collections::VecDeque::with_capacity(delay_samples + 1);
+        delay.extend(std::iter::repeat_n(0.0, delay_samples));
+        Self {
+            controller,
+            sensor,
+            rows,
+            x: vec![0.0; n],
+            next: vec![0.0; n],
+            delay,
+        }
+    }
+
+    /// One sample: the controller's output for the sensor value `u` \[m\] enters the delay
+    /// line; returns the output to hold from now on. Does not allocate.
+    fn sample(&mut self, u: f64) -> f64 {
+        let c = &self.controller;
+        let v = c.d * u + c.c.iter().zip(&self.x).map(|(c, x)| c * x).sum::<f64>();
+        for (i, next) in self.next.iter_mut().enumerate() {
+            *next = c.b[i] * u
+                + (0..self.x.len())
+                    .map(|j| c.a[(i, j)] * self.x[j])
+                    .sum::<f64>();
+        }
+        std::mem::swap(&mut self.x, &mut self.next);
+        self.delay.push_back(v);
+        self.delay.pop_front().unwrap_or(v)
+    }
+}
+
+/// The sampled treatment's stepper: samples the sensors every `per_sample` steps, holds the
+/// controllers' outputs in the load, and steps the trapezoidal rule.
+struct SampledStepper<'a, 'f, L> {
+    state: TrapezoidalState<'a, SampledLoad<'f, L>>,
+    channels: Vec<DigitalChannel>,
+    per_sample: usize,
+    step: usize,
+}
+
+impl<L: Load> Stepper for SampledStepper<'_, '_, L> {
+    fn advance(&mut self) -> Result<()> {
+        if self.step.is_multiple_of(self.per_sample) {
+            for (k, channel) in self.channels.iter_mut().enumerate() {
+                let u = channel.sensor.map_or(0.0, |i| self.state.state()[i]);
+                self.state.load_mut().held[k] = channel.sample(u);
+            }
+            self.state.refresh_load();
+        }
+        self.step += 1;
+        self.state.step()
+    }
+    fn displacement(&self, i: usize) -> f64 {
+        self.state.state()[i]
     }
 }
 

@@ -369,4 +369,19 @@ impl<L: Load> TrapezoidalState<'_, L> {
     pub fn state(&self) -> &[f64] {
         &self.y
     }
+
+    /// The load, e.g. to change a held input between steps; call
+    /// [`TrapezoidalState::refresh_load`] after a change.
+    pub fn load_mut(&mut self) -> &mut L {
+        &mut self.load
+    }
+
+    /// Evaluates the load again at the current time, after a change of its own state (a
+    /// sample-and-hold input that switches at this step): the next step then uses the new
+    /// value at both of its ends. Does not allocate.
+    pub fn refresh_load(&mut self) {
+        self.f.fill(0.0);
+        let t = self.time();
+        self.load.load(t, &mut self.f);
+    }
 }

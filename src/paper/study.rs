@@ -29,7 +29,7 @@
 //! | thermal field | rotor at standstill (hot spot fixed under the hot coils) | spinning rotor in the stator frame: the hot spot is smeared (E11) | as `Consistent` |
 //! | thermal load | Eq. 16 as printed (E9) | consistent element load | as `Consistent` |
 //! | damping | β (K_all + K_AMB(Ω)) (E12) | β K_all | as `Consistent` |
-//! | dynamics | K_amb(Ω), C_amb(Ω) frozen | the same | controller, amplifier and delay states integrated ([`SupportDynamics::Exact`]), and a frozen run of the same controller for comparison |
+//! | dynamics | K_amb(Ω), C_amb(Ω) frozen | the same | controller, amplifier and delay states integrated ([`SupportDynamics::Exact`]), and for comparison a frozen run of the same controller and a run with the controller sampled at 10 kHz with one sample of true delay ([`SupportDynamics::Sampled`]) |
 //!
 //! The `Paper` and `Consistent` variants integrate with the bearings' coefficients at the
 //! running speed: with the printed gains and the errata's delay defaults (E7) the exact AMB
@@ -186,6 +186,13 @@ pub struct CaseSummary {
     pub frozen_peak_to_peak: Option<[f64; 2]>,
     /// Orbit centre of the frozen-coefficient run (`Exact` variant only) \[m\].
     pub frozen_orbit_centre: Option<[f64; 2]>,
+    /// Peak-to-peak of the run with the controller sampled at [`SAMPLING_PERIOD`] with one
+    /// sample of true delay instead of the Padé stages (`Exact` variant only) \[m\].
+    pub sampled_peak_to_peak: Option<[f64; 2]>,
+    /// Growth of the sampled run over the kept record: the x peak-to-peak of its last 5
+    /// revolutions over that of its first 5 (or of its halves; ≈ 1 in a steady state; well above 1: the sampled
+    /// loop is unstable, and its peak-to-peak is no steady state) (`Exact` variant only) \[-\].
+    pub sampled_growth: Option<f64>,
     /// Highest element mean temperature of the rotor \[°C\].
     pub max_rotor_temperature: f64,
     /// Where the case leaves the model's validity (e.g. temperatures beyond the material
@@ -208,6 +215,8 @@ pub struct CaseResult {
     pub history: TimeHistory,
     /// The frozen-coefficient history of the same controller (`Exact` variant only).
     pub frozen: Option<TimeHistory>,
+    /// The sampled-controller history (`Exact` variant only).
+    pub sampled: Option<TimeHistory>,
 }
 
 /// Frequencies of the sensitivity sweep: 400 points, log-spaced from 10 to 10⁵ rad/s.
@@ -216,6 +225,10 @@ fn sensitivity_frequencies() -> Vec<f64> {
         .map(|i| 10.0 * 1e4_f64.powf(i as f64 / 399.0))
         .collect()
 }
+
+/// Sampling period of the `Exact` variant's digital-controller run \[s\]: the E7 delay time
+/// Ts = 10⁻⁴ s (10 kHz), with one sample of delay.
+pub const SAMPLING_PERIOD: f64 = 1e-4;
 
 /// Highest temperature of the assumed steel tables of [`super::thermal_steel`] \[°C\].
 const TABLE_LIMIT: f64 = 700.0;
@@ -267,11 +280,15 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
             .output_nodes(vec![node])
             .run()
     };
-    let (history, frozen) = match case.variant {
-        Variant::Paper | Variant::Consistent => (response(SupportDynamics::Frozen)?, None),
+    let (history, frozen, sampled) = match case.variant {
+        Variant::Paper | Variant::Consistent => (response(SupportDynamics::Frozen)?, None, None),
         Variant::Exact => (
             response(SupportDynamics::Exact)?,
             Some(response(SupportDynamics::Frozen)?),
+            Some(response(SupportDynamics::Sampled {
+                period: SAMPLING_PERIOD,
+                delay_samples: 1,
+            })?),
         ),
     };
     let q = HarmonicResponse::new(&rotor)?
@@ -312,6 +329,11 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
         sensitivity_zone: report.stability.stable.then_some(worst.zone),
         frozen_peak_to_peak: frozen_orbit.as_ref().map(|o| o.peak_to_peak),
         frozen_orbit_centre: frozen_orbit.as_ref().map(|o| o.centre),
+        sampled_peak_to_peak: sampled
+            .as_ref()
+            .map(|h| h.orbit(node).map(|o| o.peak_to_peak))
+            .transpose()?,
+        sampled_growth: sampled.as_ref().map(|h| growth(h, speed)),
         max_rotor_temperature,
         warnings: validity_warnings(max_rotor_temperature),
         mean_rotor_temperature: field.mean_temperature(),
@@ -329,7 +351,29 @@ pub fn run_case(case: &Case, settings: &StudySettings) -> Result<CaseResult> {
         summary,
         history,
         frozen,
+        sampled,
     })
+}
+
+/// The x peak-to-peak of the last 5 revolutions of the first output node over that of its
+/// first 5 (of the two halves of a record shorter than 10 revolutions; 1 for one shorter than
+/// 2 revolutions).
+fn growth(history: &TimeHistory, speed: f64) -> f64 {
+    let x = history.x.first().map_or(&[][..], Vec::as_slice);
+    let per_revolution = (std::f64::consts::TAU / speed.abs() / history.sample_interval).round();
+    let span = ((5.0 * per_revolution) as usize).min(x.len() / 2);
+    if (span as f64) < per_revolution {
+        return 1.0;
+    }
+    let p2p = |s: &[f64]| {
+        let (lo, hi) = s
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                (lo.min(v), hi.max(v))
+            });
+        hi - lo
+    };
+    p2p(&x[x.len() - span..]) / p2p(&x[..span])
 }
 
 /// The warnings of a case whose hottest rotor element is at `max_temperature` \[°C\].

@@ -22,9 +22,11 @@
 
 mod linear;
 pub mod magnetic;
+mod sampled;
 
 pub use linear::{CoefficientTable, LinearBearing};
 pub use magnetic::MagneticBearing;
+pub use sampled::{DiscreteController, SampledAxis};
 
 use crate::Result;
 use nalgebra::{DMatrix, DVector, RowDVector};
@@ -194,6 +196,18 @@ pub trait Support: fmt::Debug + Send + Sync {
     /// by its own sensor axis). `None` (the default) means the support is fully described by
     /// [`Support::coefficients`].
     fn dynamics(&self) -> Option<[AxisDynamics; 2]> {
+        None
+    }
+
+    /// The support as a digital controller sampled at the period `period` \[s\] with its analog
+    /// remainder, per axis `[x, y]` ([`SampledAxis`]), if it has such a form (a magnetic
+    /// bearing); `None` (the default) if not. Used by
+    /// [`SupportDynamics::Sampled`](crate::analysis::SupportDynamics::Sampled).
+    ///
+    /// # Errors
+    /// (inside the `Some`) A period the discretization cannot use.
+    fn sampled(&self, period: f64) -> Option<Result<[SampledAxis; 2]>> {
+        let _ = period;
         None
     }
 

@@ -225,6 +225,73 @@ impl Controller {
         (!self.has_integral_action()).then(|| self.overall_gain() * (p.kd - p.kp * lag))
     }
 
+    /// The PID of this loop as a digital controller sampled at the period `period` T \[s\],
+    /// from the sensor displacement u_k \[m\] to the amplifier command v_k = P1·P3·PID_k \[V\]
+    /// (the amplifier P2, b stays analog, and the Padé stages are left out: a sampled loop has
+    /// a true delay instead, [`SupportDynamics::Sampled`](crate::analysis::SupportDynamics::Sampled)).
+    /// Backward-Euler discretization of each term, with g = P1·P3:
+    ///
+    /// ```text
+    /// I_k = I_{k−1} + kic·T·u_k,    D_k = α D_{k−1} + β (u_k − u_{k−1}),
+    /// α = T0/(T0 + T),  β = kd/(T0 + T),    v_k = g (kp u_k + I_k + D_k),
+    /// ```
+    ///
+    /// with the states `[I_{k−1}, D_{k−1}, u_{k−1}]` (each only where its term is present).
+    /// It tends to the continuous PID as T → 0, with an error O(T).
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] unless `period` is finite and within
+    /// [`TIME_CONSTANT`](crate::limits::TIME_CONSTANT) (and > 0).
+    pub fn discrete(&self, period: f64) -> Result<crate::support::DiscreteController> {
+        let t = TIME_CONSTANT.check(
+            "sampled controller: period",
+            positive("sampled controller: period", period)?,
+        )?;
+        let p = &self.p;
+        let g = p.sensor_gain * p.controller_gain;
+        let integral = p.kic > 0.0;
+        let derivative = p.kd > 0.0;
+        let (alpha, beta) = {
+            let t0 = p.derivative_filter_time_constant;
+            (t0 / (t0 + t), p.kd / (t0 + t))
+        };
+        // States: [I, D, u_prev] as present.
+        let mut a = Vec::new();
+        let mut b = Vec::new();
+        let mut c = Vec::new();
+        let mut d = g * p.kp;
+        if integral {
+            d += g * p.kic * t;
+        }
+        if derivative {
+            d += g * beta;
+        }
+        let n = usize::from(integral) + 2 * usize::from(derivative);
+        a.resize(n * n, 0.0);
+        let mut k = 0;
+        if integral {
+            a[k * n + k] = 1.0;
+            b.push(p.kic * t);
+            c.push(g);
+            k += 1;
+        }
+        if derivative {
+            let (di, ui) = (k, k + 1);
+            a[di * n + di] = alpha;
+            a[di * n + ui] = -beta;
+            b.push(beta);
+            b.push(1.0);
+            c.push(g * alpha);
+            c.push(-g * beta);
+        }
+        Ok(crate::support::DiscreteController {
+            a: DMatrix::from_row_slice(n, n, &a),
+            b: DVector::from_vec(b),
+            c: RowDVector::from_vec(c),
+            d,
+        })
+    }
+
     /// An exact state-space realization of H(s) from sensor displacement u \[m\] to coil control
     /// current i_c \[A\]:
     ///

@@ -321,6 +321,53 @@ impl MagneticBearing {
             .with_output(-self.k_i, -self.k_x)
     }
 
+    /// `axis` controlled digitally at the sampling period `period` \[s\] (docs/theory.md §6,
+    /// *Sampled control*): the PID as [`Controller::discrete`], its output v \[V\] held and
+    /// fed to the analog amplifier, i_c = P2·v/(b·s + 1) (one state i_c if b > 0, none if
+    /// b = 0), and the force −k_i·i_c on the rotor (−k_x·u_a is the actuator stiffness, as
+    /// always). The Padé stages of the continuous model are not part of it: the sampled loop
+    /// has the true delay of its samples instead.
+    ///
+    /// # Errors
+    /// As [`Controller::discrete`].
+    pub fn sampled_axis(&self, axis: Axis, period: f64) -> Result<super::SampledAxis> {
+        let c = self.controller(axis);
+        let controller = c.discrete(period)?;
+        let b = c.amplifier_time_constant();
+        let p2 = c.amplifier_gain();
+        let (analog, input, feedthrough) = if b > 0.0 {
+            (
+                super::AxisDynamics {
+                    a: nalgebra::DMatrix::from_element(1, 1, -1.0 / b),
+                    b: nalgebra::DVector::zeros(1),
+                    c: nalgebra::RowDVector::from_element(1, -self.k_i),
+                    d: 0.0,
+                    d_velocity: 0.0,
+                },
+                nalgebra::DVector::from_element(1, p2 / b),
+                0.0,
+            )
+        } else {
+            (
+                super::AxisDynamics {
+                    a: nalgebra::DMatrix::zeros(0, 0),
+                    b: nalgebra::DVector::zeros(0),
+                    c: nalgebra::RowDVector::zeros(0),
+                    d: 0.0,
+                    d_velocity: 0.0,
+                },
+                nalgebra::DVector::zeros(0),
+                -self.k_i * p2,
+            )
+        };
+        Ok(super::SampledAxis {
+            controller,
+            analog,
+            input,
+            feedthrough,
+        })
+    }
+
     /// Static stiffness k_x + k_i·H(0) \[N/m\] of `axis`; `None` if its controller has integral
     /// action, which holds the sensor at zero static displacement instead (errata E13).
     pub fn static_stiffness(&self, axis: Axis) -> Option<f64> {
@@ -428,6 +475,14 @@ impl Support for MagneticBearing {
                 .with_output(-self.k_i, 0.0)
                 .into()
         }))
+    }
+
+    /// Both axes as [`MagneticBearing::sampled_axis`].
+    fn sampled(&self, period: f64) -> Option<Result<[super::SampledAxis; 2]>> {
+        Some(
+            self.sampled_axis(Axis::X, period)
+                .and_then(|x| Ok([x, self.sampled_axis(Axis::Y, period)?])),
+        )
     }
 
     /// diag(k_x, k_x): the negative displacement stiffness acts where the rotor is, at the
