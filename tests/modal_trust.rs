@@ -375,6 +375,38 @@ fn heavily_damped_pairs_are_listed_apart_and_do_not_take_mode_slots() {
             .iter()
             .all(|m| m.damping_ratio > 0.5)
     );
+    // Heavily damped pairs are listed up to the last reported mode's |λ|, also when exactly
+    // as many light modes exist as asked for; stiffness-proportional damping makes the top
+    // of the spectrum heavily damped, above every light mode.
+    let c = RayleighDamping::new(0.0, 2e-5)
+        .unwrap()
+        .matrix(&rotor, RayleighBasis::Structural)
+        .unwrap();
+    let light_count = Modal::new(&rotor)
+        .damping(&c)
+        .all_modes()
+        .max_damping_ratio(0.5)
+        .solve()
+        .unwrap()
+        .modes
+        .len();
+    for n in [1, light_count / 2, light_count] {
+        let s = Modal::new(&rotor)
+            .damping(&c)
+            .modes(n)
+            .max_damping_ratio(0.5)
+            .solve()
+            .unwrap();
+        let last = s
+            .modes
+            .iter()
+            .map(|m| m.natural_frequency)
+            .fold(0.0, f64::max);
+        assert!(
+            s.heavily_damped.iter().all(|m| m.natural_frequency <= last),
+            "modes({n})"
+        );
+    }
     assert!(Modal::new(&rotor).max_damping_ratio(0.0).solve().is_err());
     assert!(
         Modal::new(&rotor)

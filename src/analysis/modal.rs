@@ -755,7 +755,7 @@ impl PreparedModal<'_> {
                 .partition(|c| c.damping_ratio() <= self.config.max_damping_ratio);
             let enough = kept.len() >= wanted || pairs.complete || pairs.values.len() < count;
             if enough {
-                if kept.len() > wanted {
+                if kept.len() >= wanted {
                     // The lowest by natural frequency |λ|: the eigenvalues nearest zero, which
                     // is what the shift-invert solver computes first, so that both solvers
                     // report the same modes. Heavily damped pairs above the last reported mode
