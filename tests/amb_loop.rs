@@ -360,3 +360,72 @@ fn mode_shares_are_the_eigenvalue_sensitivities() {
     }
     assert!(classes.len() >= 2, "{classes:?}");
 }
+
+#[test]
+fn bad_sensitivity_and_report_inputs_are_typed_errors() {
+    let (rotor, c) = paper(Controller::paper_retuned(), false);
+    for speed in [f64::NAN, f64::INFINITY, 1e300] {
+        assert!(matches!(
+            Sensitivity::new(&rotor, speed),
+            Err(Error::InvalidParameter { .. })
+        ));
+    }
+    let mut s = Sensitivity::new(&rotor, 838.0)
+        .unwrap()
+        .damping(&c)
+        .unwrap();
+    for frequencies in [
+        vec![],
+        vec![0.0, 10.0],
+        vec![-1.0],
+        vec![f64::NAN],
+        vec![10.0, 10.0],
+        vec![20.0, 10.0],
+        vec![10.0, f64::INFINITY],
+    ] {
+        assert!(
+            matches!(s.solve(&frequencies), Err(Error::InvalidParameter { .. })),
+            "{frequencies:?}"
+        );
+    }
+    // A damping matrix of another rotor's size.
+    let wrong = RayleighDamping::new(1.0, 1e-5)
+        .unwrap()
+        .matrix(
+            &RotorBuilder::new()
+                .shaft(ShaftSegment::solid(0.1, 0.02, &Material::paper_steel()))
+                .build()
+                .unwrap(),
+            RayleighBasis::Structural,
+        )
+        .unwrap();
+    assert!(
+        Sensitivity::new(&rotor, 838.0)
+            .unwrap()
+            .damping(&wrong)
+            .is_err()
+    );
+    // No loop to break: a rotor without magnetic bearings.
+    let linear = rotordyn::paper::shaft_and_disk()
+        .support(4, LinearBearing::isotropic(1e7, 1e2).unwrap())
+        .support(9, LinearBearing::isotropic(1e7, 1e2).unwrap())
+        .build()
+        .unwrap();
+    assert!(matches!(
+        Sensitivity::new(&linear, 838.0).unwrap().solve(&[100.0]),
+        Err(Error::InvalidParameter { .. })
+    ));
+    assert!(matches!(
+        Modal::new(&rotor).stability_report(0),
+        Err(Error::InvalidParameter { .. })
+    ));
+    // A rotor on linear bearings has no controller: shares are those of the rotor alone.
+    let report = Modal::new(&linear)
+        .speed(838.0)
+        .stability_report(4)
+        .unwrap();
+    for m in &report.modes {
+        assert_eq!(m.controller_share, Complex64::new(0.0, 0.0));
+        assert_ne!(m.class, ModeClass::Controller);
+    }
+}
