@@ -55,9 +55,15 @@ pub fn rigid_rotor<S: rotordyn::Support + 'static>(
 /// 0 and 4: stable in the exact closed loop (least damped mode ζ ≈ 0.09 at 4.9e3 rad/s), with a
 /// disk at node 2.
 pub fn amb_rotor() -> rotordyn::Rotor {
+    amb_rotor_with(rotordyn::support::magnetic::Controller::paper_table1())
+}
+
+/// [`amb_rotor`] with `controller` on both bearings (Table 1 actuator, 3 A).
+pub fn amb_rotor_with(controller: rotordyn::support::magnetic::Controller) -> rotordyn::Rotor {
+    use rotordyn::support::magnetic::Actuator;
     use rotordyn::{Disk, MagneticBearing, PointMass, RotorBuilder, ShaftSegment};
     let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
-    let amb = MagneticBearing::paper_table1(3.0).unwrap();
+    let amb = MagneticBearing::new(Actuator::paper_table1(), 3.0, controller).unwrap();
     RotorBuilder::new()
         .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
         .point_mass(0, PointMass::new(6.4))

@@ -2,10 +2,10 @@
 //! recurrence it stands for, its 1X steady state against the continuous loop as T → 0, and its
 //! stability boundary against the discrete-time characteristic equation of one mass.
 
-use crate::common::one_mass;
+use crate::common::{amb_rotor_with, one_mass};
 use nalgebra::{DMatrix, DVector};
 use rotordyn::analysis::SupportDynamics;
-use rotordyn::support::magnetic::{Actuator, Controller};
+use rotordyn::support::magnetic::Controller;
 use rotordyn::*;
 
 #[test]
@@ -57,21 +57,9 @@ fn discrete_pid_is_the_backward_euler_recurrence() {
     assert!(Controller::paper_table1().discrete(f64::NAN).is_err());
 }
 
-/// A rigid 12.8 kg rotor on two magnetic bearings with `controller` (as `common::amb_rotor`),
-/// an unbalance at its disk (node 2).
+/// The rigid rotor of `common::amb_rotor_with(controller)`, an unbalance at its disk (node 2).
 fn rigid_rotor(controller: Controller) -> (Rotor, UnbalanceLoad) {
-    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
-    let amb = MagneticBearing::new(Actuator::paper_table1(), 3.0, controller).unwrap();
-    let rotor = RotorBuilder::new()
-        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
-        .point_mass(0, PointMass::new(6.4))
-        .point_mass(4, PointMass::new(6.4))
-        .disk(2, Disk::new(1.0, 0.01, 0.02))
-        .support(0, amb.clone())
-        .support(4, amb)
-        .gravity([0.0, 0.0, 0.0])
-        .build()
-        .unwrap();
+    let rotor = amb_rotor_with(controller);
     let unbalance = UnbalanceLoad::new(&rotor, vec![Unbalance::disk(2, 1.0, 1e-5, 0.0)]).unwrap();
     (rotor, unbalance)
 }
@@ -114,6 +102,7 @@ fn sampled_steady_state_tends_to_the_continuous_loop_as_the_period_shrinks() {
                     delay_samples: 1,
                 })
                 .unbalance(unbalance.clone())
+                .gravity(false)
                 .revolutions(50.0)
                 .discard_revolutions(40.0)
                 .output_nodes(vec![2])

@@ -211,27 +211,11 @@ struct Loop {
 impl Loop {
     /// The feedback F(s) = C (sI − A)⁻¹ B + D + D_v s.
     fn feedback(&self, s: Complex64) -> Result<Complex64> {
-        let d = &self.dynamics;
-        let n = d.n_states();
-        let mut f = d.d + s * d.d_velocity;
-        if n > 0 {
-            let m = nalgebra::DMatrix::from_fn(n, n, |i, j| {
-                let diagonal = if i == j { s } else { Complex64::new(0.0, 0.0) };
-                diagonal - d.a[(i, j)]
-            });
-            let b = nalgebra::DVector::from_fn(n, |i, _| Complex64::new(d.b[i], 0.0));
-            let x = m.lu().solve(&b).ok_or(Error::Singular {
-                what: "sensitivity: support dynamics sI − A",
-                condition: f64::INFINITY,
-                hint: "a frequency at a pole of the controller",
-            })?;
-            f += x
-                .iter()
-                .zip(d.c.iter())
-                .map(|(x, c)| x * c)
-                .sum::<Complex64>();
-        }
-        Ok(f)
+        self.dynamics.transfer(s).ok_or(Error::Singular {
+            what: "sensitivity: support dynamics sI − A",
+            condition: f64::INFINITY,
+            hint: "a frequency at a pole of the controller",
+        })
     }
 }
 

@@ -59,32 +59,16 @@ impl DynamicAxis {
     /// The response `(s I − A)⁻¹ B` of the internal states to a unit sensor displacement at
     /// the complex frequency `s`; `None` at a pole.
     pub fn state_response(&self, s: Complex64) -> Option<nalgebra::DVector<Complex64>> {
-        let d = &self.dynamics;
-        let ns = self.n_states();
-        if ns == 0 {
-            return Some(nalgebra::DVector::zeros(0));
-        }
-        let m = nalgebra::DMatrix::from_fn(ns, ns, |i, j| {
-            let diagonal = if i == j { s } else { Complex64::new(0.0, 0.0) };
-            diagonal - d.a[(i, j)]
-        });
-        let rhs = nalgebra::DVector::from_fn(ns, |i, _| Complex64::new(d.b[i], 0.0));
-        m.lu().solve(&rhs)
+        self.dynamics.state_response(s)
     }
 
     /// `C (s I − A)⁻² B`: minus the derivative of [`DynamicAxis::transfer`] with respect to
     /// `s`, and its derivative with respect to a shift `A → A + εI`; infinite at a pole.
     pub fn squared_transfer(&self, s: Complex64) -> Complex64 {
         let d = &self.dynamics;
-        let ns = self.n_states();
-        let Some(x) = self.state_response(s) else {
-            return Complex64::new(f64::INFINITY, 0.0);
-        };
-        let m = nalgebra::DMatrix::from_fn(ns, ns, |i, j| {
-            let diagonal = if i == j { s } else { Complex64::new(0.0, 0.0) };
-            diagonal - d.a[(i, j)]
-        });
-        match m.lu().solve(&x) {
+        let lu = d.resolvent(s).lu();
+        let b = d.b.map(|b| Complex64::new(b, 0.0));
+        match lu.solve(&b).and_then(|x| lu.solve(&x)) {
             Some(y) => y.iter().zip(d.c.iter()).map(|(y, c)| y * c).sum(),
             None => Complex64::new(f64::INFINITY, 0.0),
         }

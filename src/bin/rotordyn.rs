@@ -368,48 +368,36 @@ fn range_parts(
 /// `START:STOP:N`: N equally spaced speeds from START to STOP, both included.
 fn speed_range(text: &str) -> Result<Speeds, String> {
     let (start, stop, n) = range_parts(text, spin_speed)?;
-    if n == 1 {
-        return Ok(Speeds(vec![start]));
-    }
-    let step = (stop - start) / (n - 1) as f64;
-    if !step.is_finite() {
+    if n > 1 && !((stop - start) / (n - 1) as f64).is_finite() {
         return Err(format!(
             "the range {} to {} is too wide",
             Compact(start),
             Compact(stop)
         ));
     }
-    Ok(Speeds(
-        (0..n)
-            .map(|i| {
-                if i + 1 == n {
-                    stop
-                } else {
-                    start + step * i as f64
-                }
-            })
-            .collect(),
-    ))
+    Ok(spaced(n, start, stop, |i| {
+        start + (stop - start) / (n - 1) as f64 * i as f64
+    }))
 }
 
 /// `START:STOP:N`: N log-spaced frequencies from START to STOP, both included, START > 0.
 fn frequency_range(text: &str) -> Result<Speeds, String> {
     let (start, stop, n) = range_parts(text, positive_number)?;
+    Ok(spaced(n, start, stop, |i| {
+        start * (stop / start).powf(i as f64 / (n - 1) as f64)
+    }))
+}
+
+/// N values: START alone if N = 1, else `at(i)` for i < N − 1 and STOP exactly last.
+fn spaced(n: usize, start: f64, stop: f64, at: impl Fn(usize) -> f64) -> Speeds {
     if n == 1 {
-        return Ok(Speeds(vec![start]));
+        return Speeds(vec![start]);
     }
-    let ratio = stop / start;
-    Ok(Speeds(
+    Speeds(
         (0..n)
-            .map(|i| {
-                if i + 1 == n {
-                    stop
-                } else {
-                    start * ratio.powf(i as f64 / (n - 1) as f64)
-                }
-            })
+            .map(|i| if i + 1 == n { stop } else { at(i) })
             .collect(),
-    ))
+    )
 }
 
 // --- Failures ---------------------------------------------------------------------------------

@@ -30,6 +30,7 @@ pub use sampled::{DiscreteController, SampledAxis};
 
 use crate::Result;
 use nalgebra::{DMatrix, DVector, RowDVector};
+use num_complex::Complex64;
 use std::fmt;
 
 /// Stiffness and damping of a support at one frequency, in the (x, y) plane.
@@ -126,6 +127,40 @@ impl AxisDynamics {
     /// Number of internal states n.
     pub fn n_states(&self) -> usize {
         self.a.nrows()
+    }
+
+    /// The response `(sI − A)⁻¹ B` of the states to a unit sensor displacement at the complex
+    /// frequency `s`; `None` at a pole (s an eigenvalue of A).
+    pub fn state_response(&self, s: Complex64) -> Option<DVector<Complex64>> {
+        if self.n_states() == 0 {
+            return Some(DVector::zeros(0));
+        }
+        self.resolvent(s)
+            .lu()
+            .solve(&self.b.map(|b| Complex64::new(b, 0.0)))
+    }
+
+    /// `sI − A`.
+    pub(crate) fn resolvent(&self, s: Complex64) -> DMatrix<Complex64> {
+        let n = self.n_states();
+        DMatrix::from_fn(n, n, |i, j| {
+            let diagonal = if i == j { s } else { Complex64::new(0.0, 0.0) };
+            diagonal - self.a[(i, j)]
+        })
+    }
+
+    /// The force per unit sensor displacement, `C (sI − A)⁻¹ B + D + D_v s` \[N/m\], at the
+    /// complex frequency `s` (the actuator stiffness `K_a` not included); `None` at a pole.
+    pub fn transfer(&self, s: Complex64) -> Option<Complex64> {
+        let x = self.state_response(s)?;
+        Some(
+            x.iter()
+                .zip(self.c.iter())
+                .map(|(x, c)| x * c)
+                .sum::<Complex64>()
+                + self.d
+                + s * self.d_velocity,
+        )
     }
 
     /// Checks that the sizes agree (A n×n, B n×1, C 1×n) and every entry is finite.
