@@ -183,12 +183,21 @@ fn sensitivity(out: &Path) -> Res<()> {
             .damping(&c)?
             .solve(&frequencies)?;
         let worst = s.worst().ok_or("no AMB axis")?;
+        let stable = rotordyn::Modal::new(&rotor)
+            .speed(838.0)
+            .damping(&c)
+            .solve()?
+            .stability
+            .stable;
+        let zone = if stable {
+            format!("zone {}", worst.zone.name())
+        } else {
+            "unstable loop, no zone".to_string()
+        };
         s.figure(format!(
-            "Sensitivity, {name} controller, 3 A, 838 rad/s: peak {:.2} (zone {})",
-            worst.peak,
-            worst.zone.name()
+            "Sensitivity, {name} gains, 3 A, 838 rad/s: peak {:.2}, {zone}",
+            worst.peak
         ))
-        .y_scale(Scale::Log10)
         .save(out.join(format!("sensitivity_{name}")))?;
         let mut columns = vec![("omega_rad_s".to_string(), frequencies.clone())];
         for a in &s.axes {
@@ -202,41 +211,51 @@ fn sensitivity(out: &Path) -> Res<()> {
     Ok(())
 }
 
-/// The exact loop's orbits against the frozen coefficients of the same controller.
+/// The exact loop's orbits against the frozen coefficients of the same controller and the
+/// 10 kHz sampled controller, one panel per case (a sampled run that grows is left out and
+/// named in the title).
 fn exact_vs_frozen(out: &Path, study: &str, results: &[&CaseResult]) -> Res<()> {
     let um = 1e6;
-    let mut orbit = Figure::new(
-        format!(
-            "Orbits, {} study: exact loop, frozen, sampled",
-            study.replace('_', " ")
-        ),
-        "x [µm]",
-        "y [µm]",
-    )
-    .equal_aspect();
+    let mut panels = Vec::new();
     for r in results {
-        let name = label(study, r);
+        let growth = r.summary.sampled_growth.unwrap_or(1.0);
+        let steady = growth < 1.01;
+        let title = if steady {
+            format!("{}: exact, frozen, sampled", label(study, r))
+        } else {
+            format!(
+                "{}: exact, frozen (sampled grows ×{growth:.1})",
+                label(study, r)
+            )
+        };
+        let mut orbit = Figure::new(title, "x [µm]", "y [µm]").equal_aspect();
         for (tag, h, dashed) in [
-            ("exact", Some(&r.history), false),
+            ("exact (Padé)", Some(&r.history), false),
             ("frozen", r.frozen.as_ref(), true),
-            ("sampled 10 kHz", r.sampled.as_ref(), true),
+            (
+                "sampled 10 kHz",
+                r.sampled.as_ref().filter(|_| steady),
+                true,
+            ),
         ] {
             let Some(h) = h else { continue };
             let keep = (std::f64::consts::TAU / h.speed.abs() / h.sample_interval) as usize;
             let from = h.times.len().saturating_sub(keep + 1);
             let x: Vec<f64> = h.x[0][from..].iter().map(|v| v * um).collect();
             let y: Vec<f64> = h.y[0][from..].iter().map(|v| v * um).collect();
-            let label = format!("{name} {tag}");
             orbit = orbit.series(if dashed {
-                Series::dashed(label, x, y)
+                Series::dashed(tag, x, y)
             } else {
-                Series::line(label, x, y)
+                Series::line(tag, x, y)
             });
         }
+        panels.push(orbit.size(600, 600));
     }
-    orbit
-        .size(700, 700)
-        .save(out.join(format!("{study}_exact_vs_frozen_orbit")))?;
+    save_grid(
+        &panels,
+        2,
+        out.join(format!("{study}_exact_vs_frozen_orbit")),
+    )?;
     Ok(())
 }
 

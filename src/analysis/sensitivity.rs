@@ -171,12 +171,23 @@ impl SensitivitySolution {
         self.worst().map_or(Zone::D, |a| a.zone)
     }
 
-    /// |S| of every axis against ω (log axis) with the zone limits dashed (feature `plot`).
+    /// |S| of every axis against ω (log axes) with the zone limits dashed (feature `plot`).
     #[cfg(feature = "plot")]
     pub fn figure(&self, title: impl Into<String>) -> crate::plot::Figure {
         use crate::plot::{Figure, Scale, Series};
         let w = &self.frequencies;
-        let mut figure = Figure::new(title, "ω [rad/s]", "|S| [-]").x_scale(Scale::Log10);
+        let magnitudes = self
+            .axes
+            .iter()
+            .flat_map(|a| a.sensitivity.iter().map(|s| s.norm()));
+        let (lo, hi) = magnitudes.fold((f64::INFINITY, 0.0_f64), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+        // Room above the zone limits for the legend.
+        let mut figure = Figure::new(title, "ω [rad/s]", "|S| [-]")
+            .x_scale(Scale::Log10)
+            .y_scale(Scale::Log10)
+            .y_range(lo.min(0.5) / 1.5, hi.max(ZONE_LIMITS[2]) * 40.0);
         for a in &self.axes {
             let name = format!("node {} {}", a.node, a.axis.name());
             figure = figure.series(Series::line(
