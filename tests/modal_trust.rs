@@ -474,3 +474,45 @@ fn stability_verdict_covers_every_eigenvalue_not_only_the_reported_modes() {
             .all(|m| m.eigenvalue.re < two.stability.max_real_part)
     );
 }
+
+#[test]
+fn shift_invert_verdict_is_complete_exactly_when_it_found_every_eigenvalue() {
+    // The rigid AMB rotor: 20 free DOFs and 4 × 5 controller states, 60 eigenvalues. Asking
+    // for 40 modes (2 × 40 + 8 eigenvalues) is asking for all of them: the dense solver's
+    // answer, complete; 5 or 12 modes (18, 32 eigenvalues) are fewer.
+    let rotor = crate::common::amb_rotor();
+    let all = Modal::new(&rotor)
+        .speed(500.0)
+        .solver(EigenSolver::ShiftInvert)
+        .modes(40)
+        .solve()
+        .unwrap();
+    let dense = Modal::new(&rotor)
+        .speed(500.0)
+        .solver(EigenSolver::Dense)
+        .solve()
+        .unwrap();
+    assert!(all.stability.complete);
+    assert!(
+        (all.stability.max_real_part - dense.stability.max_real_part).abs() < 1e-6,
+        "{} vs {}",
+        all.stability.max_real_part,
+        dense.stability.max_real_part
+    );
+    assert_eq!(all.solver, EigenSolver::Dense);
+    let (a, d) = (all.stability, dense.stability);
+    assert_eq!(
+        (a.max_real_part, a.stable, a.residual),
+        (d.max_real_part, d.stable, d.residual)
+    );
+    for modes in [5, 12] {
+        let few = Modal::new(&rotor)
+            .speed(500.0)
+            .solver(EigenSolver::ShiftInvert)
+            .modes(modes)
+            .solve()
+            .unwrap();
+        assert!(!few.stability.complete, "modes({modes})");
+        assert_eq!(few.solver, EigenSolver::ShiftInvert);
+    }
+}

@@ -151,7 +151,9 @@ pub enum EigenSolver {
     /// Arnoldi on the shift-inverted operator with sparse factors (any support policy, exact
     /// support dynamics included): only the eigenvalues nearest zero, at least `2 × modes + 8`
     /// of them, for large models. The stability verdict covers the computed eigenvalues only
-    /// ([`Stability::complete`] is false).
+    /// ([`Stability::complete`] is false). Asked for at least as many eigenvalues as the system
+    /// has, it leaves the job to the dense solver (within the memory limit), whose answer is
+    /// complete ([`ModalSolution::solver`] says so).
     ShiftInvert,
 }
 
@@ -528,6 +530,8 @@ struct Eigenpairs {
     residuals: Vec<f64>,
     /// Whether `values` are all eigenvalues of the system.
     complete: bool,
+    /// The solver that computed them.
+    solver: EigenSolver,
 }
 
 /// An oscillatory eigenvalue (Im λ > 0, standing for its pair) before its mode is formed.
@@ -559,6 +563,8 @@ struct Evaluation {
     roots: Vec<RealRoot>,
     /// Whether every eigenvalue was computed.
     complete: bool,
+    /// The solver that computed the eigenvalues.
+    solver: EigenSolver,
     verdict: Verdict,
 }
 
@@ -684,6 +690,7 @@ impl PreparedModal<'_> {
             mut heavily_damped,
             roots,
             complete,
+            solver,
             mut verdict,
         } = self.modes_of(speed, &terms, base_frequency, cfg.modes)?;
         if iterate {
@@ -717,7 +724,7 @@ impl PreparedModal<'_> {
             modes,
             heavily_damped,
             overdamped: roots.iter().map(|r| r.value).collect(),
-            solver: self.solver,
+            solver,
             stability: Stability {
                 max_real_part: verdict.max_real_part,
                 stable: verdict.stable,
@@ -777,6 +784,7 @@ impl PreparedModal<'_> {
                     heavily_damped: modes_of(damped),
                     roots,
                     complete: pairs.complete,
+                    solver: pairs.solver,
                     verdict,
                 });
             }
@@ -847,7 +855,13 @@ impl PreparedModal<'_> {
     /// (shift-invert).
     fn eigenpairs(&self, speed: f64, terms: &SupportTerms, count: usize) -> Result<Eigenpairs> {
         let matrices = &self.matrices;
-        if self.solver == EigenSolver::Dense {
+        let dim = 2 * matrices.n() + terms.n_states();
+        // Asked for every eigenvalue, the shift-invert solver would build a Krylov basis of the
+        // whole space, whose far end it resolves poorly: the dense solver does that job, if it
+        // fits in memory.
+        let all_wanted = count >= dim
+            && dense_memory(matrices.n(), terms.n_states()) <= self.config.memory_limit;
+        if self.solver == EigenSolver::Dense || all_wanted {
             let system = matrices.all_eigenpairs(speed, terms)?;
             check_eigenvalues(&system.values)?;
             return Ok(Eigenpairs {
@@ -855,16 +869,18 @@ impl PreparedModal<'_> {
                 vectors: system.shapes,
                 residuals: system.residuals,
                 complete: true,
+                solver: EigenSolver::Dense,
             });
         }
         let system = matrices.lowest(speed, terms, count, self.config.memory_limit)?;
         check_eigenvalues(&system.values)?;
-        let complete = system.values.len() == 2 * matrices.n() + terms.n_states();
+        let complete = system.values.len() == dim;
         Ok(Eigenpairs {
             values: system.values,
             vectors: system.shapes,
             residuals: system.residuals,
             complete,
+            solver: EigenSolver::ShiftInvert,
         })
     }
 
