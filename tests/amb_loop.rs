@@ -429,3 +429,27 @@ fn bad_sensitivity_and_report_inputs_are_typed_errors() {
         assert_ne!(m.class, ModeClass::Controller);
     }
 }
+
+#[test]
+fn shift_invert_stability_report_searches_the_modes_asked_for() {
+    // The retuned paper rotor: its least-damped mode (the flexible one near 1.26e4 rad/s) lies
+    // above the three lowest modes; a shift-invert report over the 20 lowest finds it as the
+    // dense one does.
+    let (rotor, c) = paper(Controller::paper_retuned(), false);
+    let dense = Modal::new(&rotor)
+        .speed(838.0)
+        .damping(&c)
+        .stability_report(3)
+        .unwrap();
+    let sparse = Modal::new(&rotor)
+        .speed(838.0)
+        .damping(&c)
+        .solver(EigenSolver::ShiftInvert)
+        .modes(20)
+        .stability_report(3)
+        .unwrap();
+    let (d, s) = (dense.least_damped().unwrap(), sparse.least_damped().unwrap());
+    assert!((d.eigenvalue() - s.eigenvalue()).norm() < 1e-6 * d.eigenvalue().norm());
+    assert_eq!(d.class, s.class);
+    assert!(!sparse.stability.complete);
+}
