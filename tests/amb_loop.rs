@@ -448,7 +448,10 @@ fn shift_invert_stability_report_searches_the_modes_asked_for() {
         .modes(20)
         .stability_report(3)
         .unwrap();
-    let (d, s) = (dense.least_damped().unwrap(), sparse.least_damped().unwrap());
+    let (d, s) = (
+        dense.least_damped().unwrap(),
+        sparse.least_damped().unwrap(),
+    );
     assert!((d.eigenvalue() - s.eigenvalue()).norm() < 1e-6 * d.eigenvalue().norm());
     assert_eq!(d.class, s.class);
     assert!(!sparse.stability.complete);
