@@ -147,6 +147,6 @@ impl RayleighDamping {
         if let RayleighBasis::WithSupportsAt { frequency } = basis {
             add(&rotor.support_matrices(frequency)?.0, self.beta);
         }
-        crate::model::dof::sparse_from_triplets(rotor.n_dofs(), &t)
+        crate::linalg::from_triplets(rotor.n_dofs(), &t)
     }
 }

@@ -79,7 +79,7 @@ pub mod error;
 pub mod integrate;
 mod interp;
 pub mod limits;
-mod linalg;
+pub mod linalg;
 pub mod load;
 pub mod material;
 pub mod model;
@@ -110,7 +110,8 @@ pub use load::{
 };
 pub use material::{Material, ShearProperty, TemperatureTable};
 pub use model::{
-    Dof, DofSelection, GlobalMatrix, Location, Rotor, RotorBuilder, STANDARD_GRAVITY, ShaftSegment,
+    Dof, DofSelection, FrozenSystem, GlobalMatrix, Location, Rotor, RotorBuilder, STANDARD_GRAVITY,
+    ShaftSegment,
 };
 #[cfg(feature = "serde")]
 pub use model_file::ModelFile;

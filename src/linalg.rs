@@ -1,24 +1,94 @@
-//! Glue to faer, and a banded LU: factorizations that refuse singular systems.
+//! Sparse matrices and their factorizations: the matrix type of the public API, sums of
+//! matrices, and the glue to faer (crate-private) with a banded LU, refusing singular systems.
 //!
-//! [`SparseLu`] equilibrates the matrix symmetrically by its diagonal (`D A D` with
-//! `D = diag(|a_ii|^{-1/2})`, which removes the disparity of translational and rotational
-//! units), factors it with faer's sparse LU with partial pivoting, and estimates the 1-norm
-//! condition number of the equilibrated matrix with Hager's method (Higham 2002, Alg. 15.1). A
-//! system whose estimate exceeds [`SINGULAR_CONDITION`] is reported as singular instead of
-//! being solved into noise. [`Factorization`] does the same with a banded LU ([`BandLu`]) when
-//! the matrix is banded (rotor matrices in node order are) and with [`SparseLu`] otherwise.
+//! **Public.** [`GlobalMatrix`] (faer's compressed-column `SparseColMat<usize, f64>`) is the
+//! matrix type of every global and reduced matrix the crate returns or takes;
+//! [`from_triplets`] and [`linear_combination`] build them without a direct dependency on faer,
+//! whose types that appear in the public API are re-exported here ([`SparseColMat`],
+//! [`Triplet`], [`Mat`]).
+//!
+//! **Factorizations.** `SparseLu` equilibrates the matrix symmetrically by its diagonal
+//! (`D A D` with `D = diag(|a_ii|^{-1/2})`, which removes the disparity of translational and
+//! rotational units), factors it with faer's sparse LU with partial pivoting, and estimates the
+//! 1-norm condition number of the equilibrated matrix with Hager's method (Higham 2002, Alg.
+//! 15.1). A system whose estimate exceeds [`SINGULAR_CONDITION`] is reported as singular
+//! instead of being solved into noise. `Factorization` does the same with a banded LU when the
+//! matrix is banded in its own order or after a reverse Cuthill–McKee reordering (rotor matrices
+//! in node order are; first-order systems `[q, q̇, z]` are after it), and with `SparseLu`
+//! otherwise.
 
 mod band;
 
 pub(crate) use band::{BandLu, band_suits, bandwidths};
 
 use crate::error::{Error, Result};
-use crate::model::GlobalMatrix;
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::{LuRef, NumericLu, SymbolicLu, factorize_symbolic_lu};
-use faer::sparse::{SparseColMat, Triplet};
-use faer::{ColMut, Conj, Mat, Par};
+use faer::{ColMut, Conj, Par};
+
+/// faer's dense matrix, as returned by `GlobalMatrix::to_dense`.
+pub use faer::Mat;
+/// faer's compressed sparse column matrix, of which [`GlobalMatrix`] is an instance.
+pub use faer::sparse::SparseColMat;
+/// An entry `(row, col, value)` of a sparse matrix, the input of [`from_triplets`].
+pub use faer::sparse::Triplet;
 use num_complex::Complex64;
+
+/// The sparse matrix type of rotordyn: compressed sparse columns, `usize` indices, `f64`
+/// values. Global matrices have order `5 × n_nodes` in the numbering of
+/// [`dof`](crate::model::dof); reduced ones the order of their [`DofSelection`](crate::DofSelection).
+pub type GlobalMatrix = SparseColMat<usize, f64>;
+
+/// A square sparse matrix of order `n` from triplets; duplicate entries are summed.
+///
+/// # Errors
+/// [`Error::Numerical`] for an entry outside the matrix or an allocation failure.
+pub fn from_triplets(n: usize, triplets: &[Triplet<usize, usize, f64>]) -> Result<GlobalMatrix> {
+    SparseColMat::try_new_from_triplets(n, n, triplets).map_err(|e| Error::Numerical {
+        what: "sparse matrix assembly",
+        reason: format!("{e:?}"),
+    })
+}
+
+/// `Σ s_k A_k` of square sparse matrices of order `n` (the zero matrix for no terms), e.g. the
+/// effective matrix `M + γΔt C + βΔt² K` of Newmark, or `C_s − Ω G`.
+///
+/// ```
+/// use rotordyn::linalg::{Triplet, from_triplets, linear_combination};
+/// let a = from_triplets(2, &[Triplet::new(0, 0, 1.0), Triplet::new(1, 0, 2.0)])?;
+/// let b = from_triplets(2, &[Triplet::new(0, 0, 3.0)])?;
+/// let c = linear_combination(2, &[(2.0, &a), (-1.0, &b)])?;
+/// assert_eq!(c.to_dense()[(0, 0)], -1.0);
+/// assert_eq!(c.to_dense()[(1, 0)], 4.0);
+/// # Ok::<(), rotordyn::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::SizeMismatch`] for a term that is not `n × n`; [`Error::Numerical`] for an
+/// allocation failure.
+pub fn linear_combination(n: usize, terms: &[(f64, &GlobalMatrix)]) -> Result<GlobalMatrix> {
+    for (k, (_, a)) in terms.iter().enumerate() {
+        for (side, size) in [("rows", a.nrows()), ("columns", a.ncols())] {
+            if size != n {
+                return Err(Error::SizeMismatch {
+                    what: format!("linear combination: {side} of term {k}"),
+                    expected: n,
+                    found: size,
+                });
+            }
+        }
+    }
+    let nnz = terms.iter().map(|(_, a)| a.compute_nnz()).sum();
+    let mut t = Vec::with_capacity(nnz);
+    for &(s, a) in terms {
+        for j in 0..a.ncols() {
+            for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
+                t.push(Triplet::new(i, j, s * v));
+            }
+        }
+    }
+    from_triplets(n, &t)
+}
 
 /// Condition-number estimate of the equilibrated matrix above which a system is singular.
 pub const SINGULAR_CONDITION: f64 = 1e14;
@@ -205,19 +275,27 @@ fn inverse_norm_1(n: usize, mut solve: impl FnMut(&mut [f64], bool)) -> f64 {
     estimate
 }
 
-/// A factored square system `A x = b`: banded LU when `A` is banded enough
-/// ([`band_suits`]), [`SparseLu`] otherwise; both equilibrate and refuse singular systems
-/// alike.
+/// A factored square system `A x = b`: banded LU when `A` is banded enough ([`band_suits`])
+/// in its own order or after a reverse Cuthill–McKee reordering, [`SparseLu`] otherwise; both
+/// equilibrate and refuse singular systems alike.
 #[derive(Debug)]
 pub(crate) enum Factorization {
-    /// Banded LU with partial pivoting.
-    Banded(BandLu<f64>),
+    /// Banded LU with partial pivoting of `P A Pᵀ`, `order[k]` the row of `A` at row `k`
+    /// (`None`: the identity).
+    Banded {
+        lu: BandLu<f64>,
+        order: Option<Vec<usize>>,
+    },
     /// faer's sparse LU.
     Sparse(Box<SparseLu>),
 }
 
 /// The workspace of [`Factorization::solve_in_place`].
-pub(crate) struct Workspace(MemBuffer);
+pub(crate) struct Workspace {
+    stack: MemBuffer,
+    /// The permuted right-hand side of a reordered band.
+    permuted: Vec<f64>,
+}
 
 impl Factorization {
     /// Factors `a`; `what` and `hint` describe the system in a [`Error::Singular`].
@@ -227,6 +305,7 @@ impl Factorization {
     /// [`Error::Singular`] for a zero pivot or a condition estimate ≥ [`SINGULAR_CONDITION`].
     pub(crate) fn new(a: &GlobalMatrix, what: &'static str, hint: &'static str) -> Result<Self> {
         let n = a.nrows();
+        let nnz = a.compute_nnz();
         let entries = || {
             (0..n).flat_map(|j| {
                 a.row_idx_of_col(j)
@@ -235,15 +314,28 @@ impl Factorization {
             })
         };
         let (kl, ku) = bandwidths(entries().map(|(i, j, _)| (i, j)));
-        if !band_suits(n, kl, ku, a.compute_nnz()) {
-            return Ok(Self::Sparse(Box::new(SparseLu::new(a, what, hint)?)));
-        }
+        let (order, position) = if band_suits(n, kl, ku, nnz) {
+            (None, None)
+        } else {
+            let order = reverse_cuthill_mckee(a);
+            let mut position = vec![0; n];
+            for (k, &i) in order.iter().enumerate() {
+                position[i] = k;
+            }
+            let (kl, ku) = bandwidths(entries().map(|(i, j, _)| (position[i], position[j])));
+            if !band_suits(n, kl, ku, nnz) {
+                return Ok(Self::Sparse(Box::new(SparseLu::new(a, what, hint)?)));
+            }
+            (Some(order), Some(position))
+        };
+        let at = |i: usize| position.as_ref().map_or(i, |p| p[i]);
+        let (kl, ku) = bandwidths(entries().map(|(i, j, _)| (at(i), at(j))));
         let mut lu = BandLu::zeros(n, kl, ku);
         for (i, j, v) in entries() {
             if !v.is_finite() {
                 return Err(non_finite(what, i, j, v));
             }
-            lu.add(i, j, v);
+            lu.add(at(i), at(j), v);
         }
         lu.equilibrate();
         let norm = lu.norm_1();
@@ -264,7 +356,7 @@ impl Factorization {
         if !(condition.is_finite() && condition < SINGULAR_CONDITION) {
             return Err(singular(condition));
         }
-        Ok(Self::Banded(lu))
+        Ok(Self::Banded { lu, order })
     }
 
     /// The workspace of [`Factorization::solve_in_place`].
@@ -272,28 +364,119 @@ impl Factorization {
     /// # Errors
     /// [`Error::Numerical`] if it cannot be allocated; `what` names the caller.
     pub(crate) fn workspace(&self, what: &'static str) -> Result<Workspace> {
-        let req = match self {
-            Self::Banded(_) => StackReq::EMPTY,
-            Self::Sparse(lu) => lu.solve_scratch(Par::Seq),
+        let (req, permuted) = match self {
+            Self::Banded { order, .. } => (StackReq::EMPTY, order.as_ref().map_or(0, Vec::len)),
+            Self::Sparse(lu) => (lu.solve_scratch(Par::Seq), 0),
         };
-        MemBuffer::try_new(req)
-            .map(Workspace)
-            .map_err(|e| Error::Numerical {
-                what,
-                reason: format!("{e:?}"),
-            })
+        let stack = MemBuffer::try_new(req).map_err(|e| Error::Numerical {
+            what,
+            reason: format!("{e:?}"),
+        })?;
+        Ok(Workspace {
+            stack,
+            permuted: vec![0.0; permuted],
+        })
     }
 
     /// Solves `A x = b` in place (`rhs` holds `b` on entry, `x` on return) in `workspace`
     /// (from [`Factorization::workspace`] of `self`); does not allocate.
     pub(crate) fn solve_in_place(&self, rhs: &mut [f64], workspace: &mut Workspace) {
         match self {
-            Self::Banded(lu) => lu.solve_in_place(rhs),
+            Self::Banded { lu, order: None } => lu.solve_in_place(rhs),
+            Self::Banded {
+                lu,
+                order: Some(order),
+            } => {
+                let p = &mut workspace.permuted;
+                for (pk, &i) in p.iter_mut().zip(order) {
+                    *pk = rhs[i];
+                }
+                lu.solve_in_place(p);
+                for (&pk, &i) in p.iter().zip(order) {
+                    rhs[i] = pk;
+                }
+            }
             Self::Sparse(lu) => {
-                lu.solve_in_place_with(rhs, Par::Seq, MemStack::new(&mut workspace.0))
+                lu.solve_in_place_with(rhs, Par::Seq, MemStack::new(&mut workspace.stack))
             }
         }
     }
+}
+
+/// The reverse Cuthill–McKee order of the symmetrized pattern of `a` (George & Liu 1981):
+/// breadth-first from a pseudo-peripheral vertex of each connected component, neighbours by
+/// increasing degree, reversed. `order[k]` is the vertex placed at `k`. Reduces the bandwidth of
+/// a first-order system `[q, q̇, z]` to about twice that of its blocks, the states of each node
+/// (and a controller's states) side by side.
+pub(crate) fn reverse_cuthill_mckee(a: &GlobalMatrix) -> Vec<usize> {
+    let n = a.nrows();
+    let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for j in 0..n {
+        for &i in a.row_idx_of_col_raw(j) {
+            if i != j {
+                neighbours[i].push(j);
+                neighbours[j].push(i);
+            }
+        }
+    }
+    for list in &mut neighbours {
+        list.sort_unstable();
+        list.dedup();
+    }
+    let degree = |v: usize| neighbours[v].len();
+    let mut placed = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    // Breadth-first from `root` over the unplaced vertices: (visit order, last level, depth).
+    let bfs = |root: usize, placed: &[bool]| -> (Vec<usize>, Vec<usize>, usize) {
+        let mut seen = placed.to_vec();
+        seen[root] = true;
+        let (mut out, mut level, mut depth) = (vec![root], vec![root], 0);
+        loop {
+            let mut next = Vec::new();
+            for &v in &level {
+                let mut fresh: Vec<usize> = neighbours[v]
+                    .iter()
+                    .copied()
+                    .filter(|&w| !seen[w])
+                    .collect();
+                fresh.sort_by_key(|&w| (degree(w), w));
+                for w in fresh {
+                    seen[w] = true;
+                    next.push(w);
+                }
+            }
+            if next.is_empty() {
+                return (out, level, depth);
+            }
+            out.extend_from_slice(&next);
+            level = next;
+            depth += 1;
+        }
+    };
+    while let Some(start) = (0..n)
+        .filter(|&v| !placed[v])
+        .min_by_key(|&v| (degree(v), v))
+    {
+        // A pseudo-peripheral root: move to a least-degree vertex of the last level while that
+        // deepens the level structure (a few times at most).
+        let mut best = bfs(start, &placed);
+        for _ in 0..8 {
+            let Some(&far) = best.1.iter().min_by_key(|&&v| (degree(v), v)) else {
+                break;
+            };
+            let candidate = bfs(far, &placed);
+            if candidate.2 <= best.2 {
+                break;
+            }
+            best = candidate;
+        }
+        for &v in &best.0 {
+            placed[v] = true;
+        }
+        order.extend(best.0);
+    }
+    order.reverse();
+    order
 }
 
 /// The error of a non-finite matrix entry `(i, j) = v`.
@@ -611,8 +794,69 @@ mod tests {
             let svd = d.svd(false, false).singular_values;
             prop_assume!(svd.min() > 1e-7 * svd.max());
             let f = solves_like_dense(&a)?;
-            prop_assert!(matches!(f, Factorization::Banded(_)));
+            let natural = matches!(f, Factorization::Banded { order: None, .. });
+            prop_assert!(natural);
         }
+
+        /// The same band with its rows and columns shuffled by one permutation: no band in its
+        /// own order, the reordering finds one, and the solve (through the permutation) is
+        /// the dense one's.
+        #[test]
+        fn shuffled_bands_are_reordered_into_a_band(
+            n in 40usize..120, b in 1usize..5, seed in 0u64..1000,
+        ) {
+            let mut shuffle: Vec<usize> = (0..n).collect();
+            let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1);
+            for i in (1..n).rev() {
+                state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                shuffle.swap(i, (state >> 33) as usize % (i + 1));
+            }
+            let mut entries = Vec::new();
+            for i in 0..n {
+                entries.push((shuffle[i], shuffle[i], 4.0 + (i % 3) as f64));
+                for k in 1..=b.min(n - 1 - i) {
+                    entries.push((shuffle[i], shuffle[i + k], -1.0 / k as f64));
+                    entries.push((shuffle[i + k], shuffle[i], -0.5 / k as f64));
+                }
+            }
+            let a = matrix(n, &entries);
+            let f = solves_like_dense(&a)?;
+            let Factorization::Banded { lu, order: Some(_) } = &f else {
+                return Err(TestCaseError::fail("expected a reordered band"));
+            };
+            prop_assert!(lu.storage_len() <= n * (6 * b + 1), "{} > {}", lu.storage_len(), n * (6 * b + 1));
+        }
+    }
+
+    #[test]
+    fn reverse_cuthill_mckee_orders_a_first_order_chain_node_by_node() {
+        // [q, q̇] of a spring chain: q̇_i couples to q_i (distance n) and to q_{i±1}; in its own
+        // order the bandwidth is n + 1, reordered it is a small constant.
+        let n = 50;
+        let mut e = Vec::new();
+        for i in 0..n {
+            e.push((i, i, 1.0));
+            e.push((i, n + i, -0.5));
+            e.push((n + i, n + i, 2.0));
+            e.push((n + i, i, 1.0));
+            if i + 1 < n {
+                e.push((n + i, i + 1, -0.5));
+                e.push((n + i + 1, i, -0.5));
+            }
+        }
+        let a = matrix(2 * n, &e);
+        let order = reverse_cuthill_mckee(&a);
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..2 * n).collect::<Vec<_>>(), "a permutation");
+        let mut position = vec![0; 2 * n];
+        for (k, &i) in order.iter().enumerate() {
+            position[i] = k;
+        }
+        let (kl, ku) = bandwidths(e.iter().map(|&(i, j, _)| (position[i], position[j])));
+        assert!(kl <= 3 && ku <= 3, "bandwidths {kl}, {ku}");
+        let f = solves_like_dense(&a).unwrap();
+        assert!(matches!(f, Factorization::Banded { order: Some(_), .. }));
     }
 
     #[test]
@@ -625,7 +869,7 @@ mod tests {
             e.push((i + 1, i, 2.0));
         }
         let f = solves_like_dense(&matrix(n, &e)).unwrap();
-        let Factorization::Banded(lu) = &f else {
+        let Factorization::Banded { lu, order: None } = &f else {
             panic!("expected the band");
         };
         assert_eq!(lu.pivots(), [1, 1, 3, 3, 5, 5]);

@@ -10,6 +10,7 @@ mod cli;
 mod common;
 mod element_effects;
 mod elements;
+mod fast_paths;
 mod frequency_response;
 mod harmonic;
 mod hostile_input;

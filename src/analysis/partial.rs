@@ -39,9 +39,9 @@
 use super::axisymmetric::Pairing;
 use super::system::{FreeMatrices, SupportTerms, add_product, check_memory};
 use crate::error::{Error, Result};
+use crate::linalg::from_triplets;
 use crate::linalg::{SparseLu, dense_eigen, ruiz_equilibrate};
 use crate::model::GlobalMatrix;
-use crate::model::dof::sparse_from_triplets;
 use faer::Mat;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::Triplet;
@@ -80,7 +80,7 @@ impl FreeMatrices {
         if let Some(c) = &self.c {
             d.extend(entries(c, 1.0));
         }
-        Ok((k, sparse_from_triplets(n, &d)?))
+        Ok((k, from_triplets(n, &d)?))
     }
 
     /// Every eigenvalue of the damped system at spin `speed` (supports as `terms`, internal
@@ -457,7 +457,7 @@ fn with_entries(
 ) -> Result<GlobalMatrix> {
     let mut t = entries(a, s);
     t.extend(triplets(extra));
-    sparse_from_triplets(n, &t)
+    from_triplets(n, &t)
 }
 
 /// The scale Σ of the support states: `σ_j = ω_s / |g_j(jω_s)|` with `g = (jω_s I − A_z)⁻¹ B`
@@ -553,7 +553,7 @@ impl<'s> PencilOperator<'s> {
             }
             offset += ns;
         }
-        let mut s_matrix = sparse_from_triplets(n + n_states, &t)?;
+        let mut s_matrix = from_triplets(n + n_states, &t)?;
         // Rows of forces and of controller states, columns of displacements and states: Ruiz
         // equilibration makes them comparable before the LU judges the conditioning.
         let (row_scale, col_scale) = ruiz_equilibrate(&mut s_matrix);
@@ -566,7 +566,7 @@ impl<'s> PencilOperator<'s> {
         if sigma != 0.0 {
             d_shifted.extend(entries(m, sigma));
         }
-        let d_shifted = sparse_from_triplets(n, &d_shifted)?;
+        let d_shifted = from_triplets(n, &d_shifted)?;
         let par = faer::Par::Seq;
         let stack = MemBuffer::try_new(lu.solve_scratch(par)).map_err(|e| Error::Numerical {
             what: "shift-invert modal solver",
@@ -699,7 +699,7 @@ impl<'s> SymmetricOperator<'s> {
             t.extend(entries(m, -sigma));
         }
         let lu = SparseLu::new(
-            &sparse_from_triplets(n, &t)?,
+            &from_triplets(n, &t)?,
             "shifted stiffness matrix of the undamped modal solver",
             "check the supports and constraints",
         )?;

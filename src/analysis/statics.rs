@@ -225,7 +225,7 @@ impl<'a> Statics<'a> {
                 }
             }
         }
-        let k_total = crate::model::dof::sparse_from_triplets(n, &triplets)?;
+        let k_total = crate::linalg::from_triplets(n, &triplets)?;
 
         // The reduced, bordered system on the free DOFs and the multipliers.
         let nf = free.len();
@@ -242,7 +242,7 @@ impl<'a> Statics<'a> {
                 reduced.push(Triplet::new(nf + m, j, diag_mean));
             }
         }
-        let system = crate::model::dof::sparse_from_triplets(nf + held.len(), &reduced)?;
+        let system = crate::linalg::from_triplets(nf + held.len(), &reduced)?;
         let lu = SparseLu::new(
             &system,
             "static stiffness matrix",

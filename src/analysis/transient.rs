@@ -25,7 +25,10 @@
 //!     `E ẏ = A y + f(t)` with `y = [q, q̇, z]` of [`Modal`](crate::Modal)'s exact policy,
 //!     integrated by the [`Trapezoidal`] rule (Newmark average acceleration's first-order
 //!     counterpart: both are exact at `ω_h = (2/Δt) tan(ωΔt/2)`; Newmark's γ, β do not apply).
-//!     Other supports enter at their coefficients at Ω.
+//!     Other supports enter at their coefficients at Ω. Without any internal state the
+//!     system is the second-order one, integrated by [`Newmark`] with γ = 1/2, β = 1/4 (the same
+//!     scheme on half the unknowns); with them the first-order unknowns are reordered for a
+//!     banded factorization ([`Trapezoidal`]).
 //!   - [`Sampled`](SupportDynamics::Sampled): supports with a digital form (magnetic bearings)
 //!     as their digital controller sampled every T with a zero-order hold and a true delay of
 //!     whole samples, driving their analog part (the amplifier), integrated with the rotor by
@@ -40,8 +43,8 @@ use super::system::{SupportEvaluation, SupportTerms, support_terms};
 use crate::error::{Error, Result, non_negative, positive};
 use crate::integrate::{HarmonicLoad, Load, Newmark, NewmarkState, NoHook};
 use crate::integrate::{Trapezoidal, TrapezoidalState};
+use crate::linalg::{from_triplets, linear_combination};
 use crate::load::{ThermalLoad, UnbalanceLoad};
-use crate::model::dof::{linear_combination, sparse_from_triplets};
 use crate::model::{Dof, DofSelection, GlobalMatrix, Rotor};
 use crate::post::{Orbit, Spectrum, Window};
 use faer::sparse::Triplet;
@@ -58,7 +61,10 @@ pub enum SupportDynamics {
     /// by Newmark-β.
     Frozen,
     /// Internal support dynamics (the exact AMB closed loop, errata E14) as extra states,
-    /// integrated by the trapezoidal rule. The default.
+    /// integrated by the trapezoidal rule. The default. Without any internal state (only
+    /// linear bearings, or ideal PD bearings) the system is second order and is integrated by
+    /// Newmark's average acceleration, the trapezoidal rule's second-order form: the same
+    /// result at half the unknowns.
     #[default]
     Exact,
     /// Supports with a digital form ([`Support::sampled`](crate::Support::sampled): magnetic
@@ -515,13 +521,9 @@ impl<'a> TimeResponse<'a> {
         let n = free.len();
         match self.dynamics {
             SupportDynamics::Frozen => {
-                let newmark = self.newmark(&free, dt)?;
-                let newmark = match self.start {
-                    TransientStart::Rest => newmark,
-                    TransientStart::SteadyState => newmark.steady_state(&load.harmonic, true),
-                };
-                let mut state = newmark.start(load)?;
-                run.record(&mut state).map_err(|e| diverged(e, n))?;
+                let terms = support_terms(rotor, &free, |_| SupportEvaluation::At(speed.abs()))?;
+                self.run_newmark(&free, &terms, dt, load, &mut run)
+                    .map_err(|e| diverged(e, n))?;
             }
             SupportDynamics::Sampled {
                 period,
@@ -560,6 +562,14 @@ impl<'a> TimeResponse<'a> {
                         SupportEvaluation::At(speed.abs())
                     }
                 })?;
+                if terms.n_states() == 0 {
+                    // No support has internal states: the first-order system is the
+                    // second-order one, and the trapezoidal rule is Newmark's average
+                    // acceleration on it (the same numbers, half the unknowns).
+                    self.run_newmark(&free, &terms, dt, load, &mut run)
+                        .map_err(|e| diverged(e, n))?;
+                    return self.history(run, &nodes, dofs, &q_s, discard, dt);
+                }
                 let (e, a) = self.first_order(&free, &terms)?;
                 let mut trapezoidal = Trapezoidal::new(&e, &a)?
                     .time_step(dt)
@@ -579,6 +589,39 @@ impl<'a> TimeResponse<'a> {
                 run.record(&mut state).map_err(|e| diverged(e, n))?;
             }
         }
+        self.history(run, &nodes, dofs, &q_s, discard, dt)
+    }
+
+    /// Integrates the frozen second-order system (supports as `terms`, without internal
+    /// states) by Newmark-β into `run`.
+    fn run_newmark<L: Load>(
+        &self,
+        free: &DofSelection,
+        terms: &SupportTerms,
+        dt: f64,
+        load: RotorLoad<'_, L>,
+        run: &mut Run<'_>,
+    ) -> Result<()> {
+        let newmark = self.newmark(free, terms, dt)?;
+        let newmark = match self.start {
+            TransientStart::Rest => newmark,
+            TransientStart::SteadyState => newmark.steady_state(&load.harmonic, true),
+        };
+        let mut state = newmark.start(load)?;
+        run.record(&mut state)
+    }
+
+    /// The [`TimeHistory`] of a finished run: histories per recorded DOF with the static part.
+    fn history(
+        &self,
+        run: Run<'_>,
+        nodes: &[usize],
+        dofs: &[Dof],
+        q_s: &[f64],
+        discard: usize,
+        dt: f64,
+    ) -> Result<TimeHistory> {
+        let speed = self.speed;
         let static_part = |[a, b]: [Dof; 2]| -> Vec<[f64; 2]> {
             nodes
                 .iter()
@@ -615,7 +658,7 @@ impl<'a> TimeResponse<'a> {
             times: (0..samples)
                 .map(|i| (start + i * self.decimation) as f64 * dt)
                 .collect(),
-            nodes,
+            nodes: nodes.to_vec(),
             x,
             y,
             theta_x,
@@ -713,19 +756,16 @@ impl<'a> TimeResponse<'a> {
         ])
     }
 
-    /// The frozen second-order system for Newmark.
-    fn newmark(&self, free: &DofSelection, dt: f64) -> Result<Newmark> {
+    /// The second-order system for Newmark with the supports as `terms` (no internal states).
+    fn newmark(&self, free: &DofSelection, terms: &SupportTerms, dt: f64) -> Result<Newmark> {
         let [k, c, m] = self.structural(free)?;
-        let terms = support_terms(self.rotor, free, |_| {
-            SupportEvaluation::At(self.speed.abs())
-        })?;
         let nf = free.len();
         let with = |a: &GlobalMatrix, entries: &[(usize, usize, f64)]| {
             let t: Vec<_> = entries
                 .iter()
                 .map(|&(i, j, v)| Triplet::new(i, j, v))
                 .collect();
-            linear_combination(nf, &[(1.0, a), (1.0, &sparse_from_triplets(nf, &t)?)])
+            linear_combination(nf, &[(1.0, a), (1.0, &from_triplets(nf, &t)?)])
         };
         Ok(
             Newmark::new(&m, &with(&c, &terms.damping)?, &with(&k, &terms.stiffness)?)?
@@ -853,10 +893,7 @@ impl<'a> TimeResponse<'a> {
             }
             offset += axis.n_states();
         }
-        Ok((
-            sparse_from_triplets(dim, &e)?,
-            sparse_from_triplets(dim, &a)?,
-        ))
+        Ok((from_triplets(dim, &e)?, from_triplets(dim, &a)?))
     }
 }
 

@@ -13,7 +13,7 @@
 use super::modal::{AUTO_DENSE_LIMIT, DEFAULT_MEMORY_LIMIT, EigenSolver};
 use super::system::{FreeMatrices, check_memory};
 use crate::error::{Error, Result, non_negative, positive};
-use crate::model::dof::sparse_from_triplets;
+use crate::linalg::from_triplets;
 use crate::model::{DofSelection, GlobalMatrix, Rotor};
 use faer::sparse::Triplet;
 
@@ -195,6 +195,6 @@ impl<'a> UndampedModal<'a> {
                 triplets.push(Triplet::new(col, r, 0.5 * v));
             }
         }
-        free.restrict_matrix(&sparse_from_triplets(rotor.n_dofs(), &triplets)?)
+        free.restrict_matrix(&from_triplets(rotor.n_dofs(), &triplets)?)
     }
 }

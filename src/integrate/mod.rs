@@ -32,7 +32,8 @@
 //!
 //! since `M + γΔt C + βΔt² K = βΔt² K̂`; the acceleration form used here avoids the
 //! cancellation in `x_{n+1} − x_n`. The matrix is factored once (with a singularity check: a
-//! banded LU when the matrices are banded, as rotor matrices in node order are, a sparse LU
+//! banded LU when the matrices are banded, as rotor matrices in node order are, or after a
+//! reverse Cuthill–McKee reordering, as first-order systems `[q, q̇, z]` are; a sparse LU
 //! otherwise); every step is one pass over `C` and `K` merged (`C ṽ + K x̃`), one triangular
 //! solve pair and vector updates, in preallocated storage.
 //!
@@ -63,9 +64,7 @@ pub use newmark::{HarmonicLoad, Hook, Load, Newmark, NewmarkState, NoHook, Respo
 pub use trapezoidal::{StateHistory, Trapezoidal, TrapezoidalState};
 
 use crate::error::{Error, Result};
-use crate::linalg::{SparseLu, ruiz_equilibrate};
-use crate::model::GlobalMatrix;
-use faer::sparse::{SparseColMat, Triplet};
+use crate::linalg::{GlobalMatrix, SparseLu, Triplet, from_triplets, ruiz_equilibrate};
 use num_complex::Complex64;
 
 /// `count` empty histories with room for `samples` values each, or an error if that much
@@ -147,12 +146,7 @@ fn harmonic_solve(
             }
         }
     }
-    let big =
-        SparseColMat::try_new_from_triplets(2 * n, 2 * n, &t).map_err(|e| Error::Numerical {
-            what,
-            reason: format!("{e:?}"),
-        })?;
-    let mut big = big;
+    let mut big = from_triplets(2 * n, &t)?;
     let (rows, cols) = ruiz_equilibrate(&mut big);
     let lu = SparseLu::new(&big, what, "undamped resonance at the load frequency")?;
     let mut x: Vec<f64> = load

@@ -2,9 +2,9 @@
 
 use super::{check_vector, harmonic_solve};
 use crate::error::{Error, Result};
+use crate::linalg::GlobalMatrix;
+use crate::linalg::linear_combination;
 use crate::linalg::{Factorization, Workspace, band_suits, bandwidths};
-use crate::model::GlobalMatrix;
-use crate::model::dof::linear_combination;
 use num_complex::Complex64;
 
 /// An external load `f(t)`.
@@ -85,7 +85,7 @@ enum Start {
 ///
 /// ```
 /// use rotordyn::Newmark;
-/// use faer::sparse::{SparseColMat, Triplet};
+/// use rotordyn::linalg::{SparseColMat, Triplet};
 /// // one mass on a spring: m = 1 kg, k = 1 N/m, released from x = 1 m
 /// let one = SparseColMat::<usize, f64>::try_new_from_triplets(1, 1, &[Triplet::new(0, 0, 1.0)])
 ///     .unwrap();

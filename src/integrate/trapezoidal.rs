@@ -3,11 +3,9 @@
 
 use super::{HarmonicLoad, Load, check_vector, harmonic_solve};
 use crate::error::{Error, Result};
-use crate::linalg::{SparseLu, ruiz_equilibrate, scale_rows};
-use crate::model::GlobalMatrix;
-use crate::model::dof::linear_combination;
-use faer::Par;
-use faer::dyn_stack::{MemBuffer, MemStack};
+use crate::linalg::GlobalMatrix;
+use crate::linalg::linear_combination;
+use crate::linalg::{Factorization, Workspace, ruiz_equilibrate, scale_rows};
 use num_complex::Complex64;
 use std::ops::Range;
 
@@ -33,7 +31,7 @@ enum Start {
 ///
 /// ```
 /// use rotordyn::integrate::Trapezoidal;
-/// use faer::sparse::{SparseColMat, Triplet};
+/// use rotordyn::linalg::{SparseColMat, Triplet};
 /// // ẏ = −y, y(0) = 1
 /// let e = SparseColMat::<usize, f64>::try_new_from_triplets(1, 1, &[Triplet::new(0, 0, 1.0)])
 ///     .unwrap();
@@ -221,16 +219,12 @@ impl Trapezoidal {
         let (row_scale, col_scale) = ruiz_equilibrate(&mut lhs);
         let mut rhs = linear_combination(n, &[(1.0, &self.e), (0.5 * dt, &self.a)])?;
         scale_rows(&mut rhs, &row_scale);
-        let lu = SparseLu::new(
+        let lu = Factorization::new(
             &lhs,
             "trapezoidal matrix E − Δt/2 A",
             "the pencil (E, A) is singular: some state has neither dynamics nor a constraint",
         )?;
-        let buffer =
-            MemBuffer::try_new(lu.solve_scratch(Par::Seq)).map_err(|e| Error::Numerical {
-                what: "trapezoidal rule workspace",
-                reason: format!("{e:?}"),
-            })?;
+        let workspace = lu.workspace("trapezoidal rule workspace")?;
         let y = match &self.start {
             Start::State(y) if y.is_empty() => vec![0.0; n],
             Start::State(y) => {
@@ -263,7 +257,7 @@ impl Trapezoidal {
             trapezoidal: self,
             lu,
             rhs,
-            buffer,
+            workspace,
             load,
             bounded,
             row_scale,
@@ -280,9 +274,9 @@ impl Trapezoidal {
 /// A running trapezoidal integration: the state at the current step and its workspace.
 pub struct TrapezoidalState<'a, L> {
     trapezoidal: &'a Trapezoidal,
-    lu: SparseLu,
+    lu: Factorization,
     rhs: GlobalMatrix,
-    buffer: MemBuffer,
+    workspace: Workspace,
     load: L,
     bounded: Range<usize>,
     /// Row scale `R` of the equilibrated `R (E − Δt/2 A) S`.
@@ -332,8 +326,7 @@ impl<L: Load> TrapezoidalState<'_, L> {
                 self.r[i] += v * yj;
             }
         }
-        self.lu
-            .solve_in_place_with(&mut self.r, Par::Seq, MemStack::new(&mut self.buffer));
+        self.lu.solve_in_place(&mut self.r, &mut self.workspace);
         for (r, s) in self.r.iter_mut().zip(&self.col_scale) {
             *r *= s;
         }

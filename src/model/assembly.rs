@@ -5,15 +5,13 @@
 //! `.to_dense()` on them for small models. Constraints are not applied here: analyses restrict
 //! the matrices to the free DOFs with [`DofSelection`](crate::DofSelection).
 
-use super::dof::{DOF_PER_NODE, Dof, sparse_from_triplets};
+use super::dof::DofSelection;
+use super::dof::{DOF_PER_NODE, Dof};
 use super::rotor::Rotor;
 use crate::element::ElementMatrix;
 use crate::error::{Error, Result};
-use faer::sparse::{SparseColMat, Triplet};
+use crate::linalg::{GlobalMatrix, Triplet, from_triplets, linear_combination};
 use nalgebra::SMatrix;
-
-/// Global sparse matrix type of rotordyn.
-pub type GlobalMatrix = SparseColMat<usize, f64>;
 
 /// Collects triplets of a global matrix.
 struct Assembler {
@@ -48,7 +46,7 @@ impl Assembler {
     }
 
     fn finish(self) -> Result<GlobalMatrix> {
-        sparse_from_triplets(self.n, &self.triplets)
+        from_triplets(self.n, &self.triplets)
     }
 }
 
@@ -137,6 +135,55 @@ impl Rotor {
         Ok((k.finish()?, c.finish()?))
     }
 
+    /// The second-order system of Eq. 17 on the free lateral DOFs with every support frozen at
+    /// its coefficients at the spin speed Ω \[rad/s\] (the paper's treatment, errata E6):
+    ///
+    /// ```text
+    /// M q̈ + (C_s(Ω) − Ω G) q̇ + (K + K_s(Ω)) q = f(t)
+    /// ```
+    ///
+    /// ready for [`Newmark`](crate::Newmark) or any other solver, in the crate's
+    /// [`GlobalMatrix`] (combine them with [`linear_combination`](crate::linalg::linear_combination)).
+    ///
+    /// ```
+    /// # use rotordyn::*;
+    /// let steel = Material::paper_steel();
+    /// let rotor = RotorBuilder::new()
+    ///     .shaft(ShaftSegment::solid(0.6, 0.04, &steel).with_elements(6))
+    ///     .support(0, LinearBearing::isotropic(1e7, 500.0)?)
+    ///     .support(6, LinearBearing::isotropic(1e7, 500.0)?)
+    ///     .build()?;
+    /// let s = rotor.frozen_system(300.0)?;
+    /// assert_eq!(s.m.nrows(), 28); // 7 nodes × [x, y, θx, θy]
+    /// let r = Newmark::new(&s.m, &s.c, &s.k)?
+    ///     .time_step(1e-5)
+    ///     .initial(vec![1e-6; 28], vec![0.0; 28])
+    ///     .run(100, |_t: f64, _f: &mut [f64]| {})?;
+    /// assert!(r.displacements[0][100].abs() < 1e-5);
+    /// # Ok::<(), rotordyn::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Rotor::support_matrices`]; [`Error::InvalidParameter`] for a speed outside
+    /// [`limits::SPEED`](crate::limits::SPEED).
+    pub fn frozen_system(&self, speed: f64) -> Result<FrozenSystem> {
+        let speed = crate::limits::SPEED.check_magnitude("frozen system: speed", speed)?;
+        let n = self.n_dofs();
+        let (ks, cs) = self.support_matrices(speed.abs())?;
+        let g = self.gyroscopic_matrix()?;
+        let dofs = self.free_lateral_dofs();
+        let k = linear_combination(n, &[(1.0, &self.stiffness_matrix()?), (1.0, &ks)])?;
+        let c = linear_combination(n, &[(1.0, &cs), (-speed, &g)])?;
+        Ok(FrozenSystem {
+            speed,
+            m: dofs.restrict_matrix(&self.mass_matrix()?)?,
+            c: dofs.restrict_matrix(&c)?,
+            k: dofs.restrict_matrix(&k)?,
+            g: dofs.restrict_matrix(&g)?,
+            dofs,
+        })
+    }
+
     /// Global gravity load Q_weight \[N, N·m\]: shaft self-weight (Eq. 8 corrected per errata
     /// E2) plus the weight of disks and point masses, for the model's gravity vector.
     pub fn gravity_load(&self) -> Vec<f64> {
@@ -160,4 +207,23 @@ impl Rotor {
         }
         f
     }
+}
+
+/// The frozen second-order system of [`Rotor::frozen_system`], on the free lateral DOFs.
+#[derive(Debug, Clone)]
+pub struct FrozenSystem {
+    /// The spin speed Ω \[rad/s\] at which the supports are evaluated.
+    pub speed: f64,
+    /// The DOFs of the system (the rotor's free lateral DOFs, in global order): maps its
+    /// vectors to and from global numbering.
+    pub dofs: DofSelection,
+    /// Mass matrix M.
+    pub m: GlobalMatrix,
+    /// The whole velocity matrix `C_s(Ω) − Ω G`: support damping and gyroscopic coupling.
+    pub c: GlobalMatrix,
+    /// Stiffness `K + K_s(Ω)`: shaft and supports.
+    pub k: GlobalMatrix,
+    /// The gyroscopic matrix G alone (skew-symmetric), for other speeds: `c + (Ω − Ω') G` is the
+    /// velocity matrix at Ω' if the supports do not depend on the speed.
+    pub g: GlobalMatrix,
 }

@@ -8,7 +8,7 @@
 //! *lateral* DOFs `[x, y, θx, θy]` of every node; [`DofSelection`] maps such a subset to and
 //! from the global numbering.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use faer::sparse::{SparseColMat, Triplet};
 
 /// Number of DOFs per node.
@@ -125,7 +125,7 @@ impl DofSelection {
                 }
             }
         }
-        sparse_from_triplets(self.len(), &triplets)
+        crate::linalg::from_triplets(self.len(), &triplets)
     }
 
     /// The selected entries of a global vector.
@@ -141,32 +141,4 @@ impl DofSelection {
         }
         out
     }
-}
-
-/// A square sparse matrix of order `n` from triplets; duplicate entries are summed.
-pub(crate) fn sparse_from_triplets(
-    n: usize,
-    triplets: &[Triplet<usize, usize, f64>],
-) -> Result<SparseColMat<usize, f64>> {
-    SparseColMat::try_new_from_triplets(n, n, triplets).map_err(|e| Error::Numerical {
-        what: "sparse matrix assembly",
-        reason: format!("{e:?}"),
-    })
-}
-
-/// `Σ s_k A_k` of square sparse matrices of order `n`.
-pub(crate) fn linear_combination(
-    n: usize,
-    terms: &[(f64, &SparseColMat<usize, f64>)],
-) -> Result<SparseColMat<usize, f64>> {
-    let nnz = terms.iter().map(|(_, a)| a.compute_nnz()).sum();
-    let mut t = Vec::with_capacity(nnz);
-    for &(s, a) in terms {
-        for j in 0..a.ncols() {
-            for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
-                t.push(Triplet::new(i, j, s * v));
-            }
-        }
-    }
-    sparse_from_triplets(n, &t)
 }

@@ -6,7 +6,9 @@ mod builder;
 pub mod dof;
 mod rotor;
 
-pub use assembly::GlobalMatrix;
+/// The sparse matrix type, defined in [`crate::linalg`].
+pub use crate::linalg::GlobalMatrix;
+pub use assembly::FrozenSystem;
 pub use builder::{Location, RotorBuilder, STANDARD_GRAVITY, ShaftSegment};
 pub use dof::{DOF_PER_NODE, Dof, DofSelection};
 pub use rotor::{Attached, Rotor, SupportAt};

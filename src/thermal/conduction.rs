@@ -35,8 +35,8 @@ use super::TemperatureField;
 use super::amb_network::ThermalNetwork;
 use crate::error::{Error, Result, finite, non_negative, positive};
 use crate::linalg::SparseLu;
+use crate::linalg::from_triplets;
 use crate::model::Rotor;
-use crate::model::dof::sparse_from_triplets;
 use faer::sparse::Triplet;
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -686,7 +686,7 @@ impl SteadyConduction {
         }
         let couplings = self.networks_into(&mesh, &faces, &mut sys)?;
         generated += self.networks.iter().flat_map(|n| &n.heat).sum::<f64>();
-        let matrix = sparse_from_triplets(sys.n, &sys.triplets)?;
+        let matrix = from_triplets(sys.n, &sys.triplets)?;
         let lu = SparseLu::new(
             &matrix,
             "steady thermal conduction system",
