@@ -80,6 +80,7 @@ fn discrete_steady_state_is_kept_to_round_off() {
         .unwrap()
         .time_step(dt)
         .initial(vec![x.re], vec![v.re])
+        .record_velocities(true)
         .run(4000, move |t: f64, f: &mut [f64]| f[0] = (w * t).cos())
         .unwrap();
     let mut worst = 0.0f64;
@@ -125,6 +126,7 @@ fn free_vibration_conserves_energy_and_elongates_the_period() {
             .unwrap()
             .time_step(dt)
             .initial(vec![0.01], vec![0.0])
+            .record_velocities(true)
             .run(steps, no_load)
             .unwrap();
         let (x, v) = (&r.displacements[0], &r.velocities[0]);
@@ -345,9 +347,21 @@ fn decimation_and_output_selection_give_the_same_numbers() {
     let nm = Newmark::new(&mm, &cc, &kk)
         .unwrap()
         .time_step(1e-3)
-        .initial(vec![0.01, 0.0, -0.02], vec![0.0, 1.0, 0.0]);
+        .initial(vec![0.01, 0.0, -0.02], vec![0.0, 1.0, 0.0])
+        .record_velocities(true)
+        .record_accelerations(true);
     let load = |t: f64, f: &mut [f64]| f[1] = (30.0 * t).sin();
     let full = nm.run(100, load).unwrap();
+    // By default only the displacements are kept, the same numbers.
+    let lean = nm
+        .clone()
+        .record_velocities(false)
+        .record_accelerations(false)
+        .run(100, load)
+        .unwrap();
+    assert_eq!(lean.displacements, full.displacements);
+    assert!(lean.velocities.is_empty() && lean.accelerations.is_empty());
+    assert_eq!(full.velocities.len(), 3);
     let part = nm
         .clone()
         .output_dofs(vec![2, 0])

@@ -54,6 +54,7 @@ fn it_is_newmark_average_acceleration_on_the_first_order_form() {
         .unwrap()
         .time_step(dt)
         .initial(vec![1e-3, 0.0], vec![0.0, 0.1])
+        .record_velocities(true)
         .run(2000, |t: f64, f: &mut [f64]| f[1] = force(t))
         .unwrap();
     let trapezoidal = Trapezoidal::new(&e, &a)

@@ -106,6 +106,8 @@ pub struct Newmark {
     beta: f64,
     dt: f64,
     output: Option<Vec<usize>>,
+    /// Whether [`Response`] keeps velocities and accelerations.
+    record: [bool; 2],
     decimation: usize,
     bound: f64,
     start: Start,
@@ -121,9 +123,11 @@ pub struct Response {
     pub times: Vec<f64>,
     /// `displacements[k][i]`: displacement of DOF `dofs[k]` at `times[i]`.
     pub displacements: Vec<Vec<f64>>,
-    /// Velocities, indexed as `displacements`.
+    /// Velocities, indexed as `displacements`; empty unless asked for
+    /// ([`Newmark::record_velocities`]).
     pub velocities: Vec<Vec<f64>>,
-    /// Accelerations, indexed as `displacements`.
+    /// Accelerations, indexed as `displacements`; empty unless asked for
+    /// ([`Newmark::record_accelerations`]).
     pub accelerations: Vec<Vec<f64>>,
 }
 
@@ -163,6 +167,7 @@ impl Newmark {
             beta: 0.25,
             dt: f64::NAN,
             output: None,
+            record: [false; 2],
             decimation: 1,
             bound: f64::INFINITY,
             start: Start::State {
@@ -199,6 +204,18 @@ impl Newmark {
     /// The DOFs recorded in the [`Response`], in this order (default all).
     pub fn output_dofs(mut self, dofs: Vec<usize>) -> Self {
         self.output = Some(dofs);
+        self
+    }
+
+    /// Also records the velocities of the output DOFs (default: displacements only).
+    pub fn record_velocities(mut self, on: bool) -> Self {
+        self.record[0] = on;
+        self
+    }
+
+    /// Also records the accelerations of the output DOFs (default: displacements only).
+    pub fn record_accelerations(mut self, on: bool) -> Self {
+        self.record[1] = on;
         self
     }
 
@@ -283,20 +300,25 @@ impl Newmark {
             None => (0..self.n_dofs()).collect(),
         };
         let samples = (steps / self.decimation).saturating_add(1);
-        let series = || super::histories(dofs.len(), samples);
+        let series = |on: bool| super::histories(if on { dofs.len() } else { 0 }, samples);
+        let [velocities, accelerations] = self.record;
         let mut r = Response {
             times: super::histories(1, samples)?.pop().unwrap_or_default(),
-            displacements: series()?,
-            velocities: series()?,
-            accelerations: series()?,
+            displacements: series(true)?,
+            velocities: series(velocities)?,
+            accelerations: series(accelerations)?,
             dofs,
         };
         let record = |r: &mut Response, s: &NewmarkState<'_, L, H>| {
             r.times.push(s.time());
-            for (k, &d) in r.dofs.iter().enumerate() {
-                r.displacements[k].push(s.x[d]);
-                r.velocities[k].push(s.v[d]);
-                r.accelerations[k].push(s.a[d]);
+            for (h, &d) in r.displacements.iter_mut().zip(&r.dofs) {
+                h.push(s.x[d]);
+            }
+            for (h, &d) in r.velocities.iter_mut().zip(&r.dofs) {
+                h.push(s.v[d]);
+            }
+            for (h, &d) in r.accelerations.iter_mut().zip(&r.dofs) {
+                h.push(s.a[d]);
             }
         };
         record(&mut r, &state);
