@@ -41,8 +41,8 @@
 use super::statics::{StaticSupportModel, Statics};
 use super::system::{SupportEvaluation, SupportTerms, support_terms};
 use crate::error::{Error, Result, non_negative, positive};
+use crate::integrate::{CoupledState, CoupledSystem, Trapezoidal, TrapezoidalState};
 use crate::integrate::{HarmonicLoad, Load, Newmark, NewmarkState, NoHook};
-use crate::integrate::{Trapezoidal, TrapezoidalState};
 use crate::linalg::{from_triplets, linear_combination};
 use crate::load::{ThermalLoad, UnbalanceLoad};
 use crate::model::{Dof, DofSelection, GlobalMatrix, Rotor};
@@ -570,22 +570,28 @@ impl<'a> TimeResponse<'a> {
                         .map_err(|e| diverged(e, n))?;
                     return self.history(run, &nodes, dofs, &q_s, discard, dt);
                 }
-                let (e, a) = self.first_order(&free, &terms)?;
-                let mut trapezoidal = Trapezoidal::new(&e, &a)?
-                    .time_step(dt)
-                    .divergence_bound(self.bound, 0..n);
-                let load = RotorLoad { offset: n, ..load };
-                if self.start == TransientStart::SteadyState {
-                    let mut first = HarmonicLoad {
-                        omega: load.harmonic.omega,
-                        cos: vec![0.0; e.nrows()],
-                        sin: vec![0.0; e.nrows()],
-                    };
-                    first.cos[n..2 * n].copy_from_slice(&load.harmonic.cos);
-                    first.sin[n..2 * n].copy_from_slice(&load.harmonic.sin);
-                    trapezoidal = trapezoidal.steady_state(&first, true);
-                }
-                let mut state = trapezoidal.start(load)?;
+                // The discrete steady state, if asked for, of the first-order form.
+                let y0 = match self.start {
+                    TransientStart::Rest => Vec::new(),
+                    TransientStart::SteadyState => {
+                        let (e, a) = self.first_order(&free, &terms)?;
+                        let mut first = HarmonicLoad {
+                            omega: load.harmonic.omega,
+                            cos: vec![0.0; e.nrows()],
+                            sin: vec![0.0; e.nrows()],
+                        };
+                        first.cos[n..2 * n].copy_from_slice(&load.harmonic.cos);
+                        first.sin[n..2 * n].copy_from_slice(&load.harmonic.sin);
+                        let trapezoidal = Trapezoidal::new(&e, &a)?
+                            .time_step(dt)
+                            .steady_state(&first, true);
+                        let start = trapezoidal.start(|_t: f64, _f: &mut [f64]| {})?;
+                        start.state().to_vec()
+                    }
+                };
+                let [k, c, m] = self.frozen_matrices(&free, &terms)?;
+                let system = coupled_system(&terms, [&m, &c, &k]);
+                let mut state = system.start(dt, self.bound, &y0, load)?;
                 run.record(&mut state).map_err(|e| diverged(e, n))?;
             }
         }
@@ -756,8 +762,13 @@ impl<'a> TimeResponse<'a> {
         ])
     }
 
-    /// The second-order system for Newmark with the supports as `terms` (no internal states).
-    fn newmark(&self, free: &DofSelection, terms: &SupportTerms, dt: f64) -> Result<Newmark> {
+    /// `[K + K_s, C − Ω G + C_s, M]` on the free DOFs with the supports' coefficients (or
+    /// feedthroughs) of `terms`.
+    fn frozen_matrices(
+        &self,
+        free: &DofSelection,
+        terms: &SupportTerms,
+    ) -> Result<[GlobalMatrix; 3]> {
         let [k, c, m] = self.structural(free)?;
         let nf = free.len();
         let with = |a: &GlobalMatrix, entries: &[(usize, usize, f64)]| {
@@ -767,13 +778,17 @@ impl<'a> TimeResponse<'a> {
                 .collect();
             linear_combination(nf, &[(1.0, a), (1.0, &from_triplets(nf, &t)?)])
         };
-        Ok(
-            Newmark::new(&m, &with(&c, &terms.damping)?, &with(&k, &terms.stiffness)?)?
-                .gamma(self.gamma)
-                .beta(self.beta)
-                .time_step(dt)
-                .divergence_bound(self.bound),
-        )
+        Ok([with(&k, &terms.stiffness)?, with(&c, &terms.damping)?, m])
+    }
+
+    /// The second-order system for Newmark with the supports as `terms` (no internal states).
+    fn newmark(&self, free: &DofSelection, terms: &SupportTerms, dt: f64) -> Result<Newmark> {
+        let [k, c, m] = self.frozen_matrices(free, terms)?;
+        Ok(Newmark::new(&m, &c, &k)?
+            .gamma(self.gamma)
+            .beta(self.beta)
+            .time_step(dt)
+            .divergence_bound(self.bound))
     }
 
     /// The supports of the sampled treatment: the analog parts of the sampled ones as internal
@@ -894,6 +909,38 @@ impl<'a> TimeResponse<'a> {
             offset += axis.n_states();
         }
         Ok((from_triplets(dim, &e)?, from_triplets(dim, &a)?))
+    }
+}
+
+/// The rotor `[M, C, K]` (supports' coefficients and feedthroughs included) coupled to the
+/// internal states of `terms`: `A_z` block by block, `B` from each axis's sensor, `L` to its
+/// actuator, in the state order of [`TimeResponse::first_order`].
+fn coupled_system<'m>(terms: &SupportTerms, [m, c, k]: [&'m GlobalMatrix; 3]) -> CoupledSystem<'m> {
+    let (mut a_z, mut b, mut l) = (Vec::new(), Vec::new(), Vec::new());
+    let mut offset = 0;
+    for axis in &terms.dynamics {
+        let d = &axis.dynamics;
+        for i in 0..axis.n_states() {
+            for j in 0..axis.n_states() {
+                a_z.push((offset + i, offset + j, d.a[(i, j)]));
+            }
+            if let Some(s) = axis.sensor {
+                b.push((offset + i, s, d.b[i]));
+            }
+            if let Some(act) = axis.actuator {
+                l.push((act, offset + i, d.c[i]));
+            }
+        }
+        offset += axis.n_states();
+    }
+    CoupledSystem {
+        m,
+        c,
+        k,
+        a_z,
+        b,
+        l,
+        n_states: offset,
     }
 }
 
@@ -1033,6 +1080,15 @@ impl<L: Load> Stepper for NewmarkState<'_, L, NoHook> {
     }
 }
 
+impl<L: Load> Stepper for CoupledState<L> {
+    fn advance(&mut self) -> Result<()> {
+        self.step()
+    }
+    fn displacement(&self, i: usize) -> f64 {
+        CoupledState::displacement(self)[i]
+    }
+}
+
 impl<L: Load> Stepper for TrapezoidalState<'_, L> {
     fn advance(&mut self) -> Result<()> {
         self.step()
@@ -1067,5 +1123,68 @@ impl Run<'_> {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The exact loop on the displacements and states (the coupled step) gives the numbers of
+    /// the trapezoidal rule on the whole first-order system `[q, q̇, z]`.
+    #[test]
+    fn the_coupled_step_is_the_first_order_trapezoidal_rule() {
+        let rotor = crate::paper::rotor(3.0).unwrap();
+        let unbalance = crate::paper::unbalance(&rotor).unwrap();
+        let speed = 838.0;
+        let response = TimeResponse::new(&rotor, speed)
+            .gravity(false)
+            .unbalance(unbalance)
+            .revolutions(1.5)
+            // The paper's exact loop is unstable (errata E14): let it grow a little.
+            .divergence_bound(f64::INFINITY)
+            .output_nodes(vec![crate::paper::DISK_NODE]);
+        let history = response.run().unwrap();
+        // The same system through the first-order trapezoidal rule.
+        let free = rotor.free_lateral_dofs();
+        let terms = support_terms(&rotor, &free, |s| {
+            if s.support.dynamics().is_some() {
+                SupportEvaluation::Dynamic
+            } else {
+                SupportEvaluation::At(speed)
+            }
+        })
+        .unwrap();
+        assert!(terms.n_states() > 0);
+        let (e, a) = response.first_order(&free, &terms).unwrap();
+        let n = free.len();
+        let (_, harmonic) = response.loads().unwrap();
+        let f = free.restrict_vector(&harmonic);
+        let mut load = HarmonicLoad {
+            omega: speed,
+            cos: vec![0.0; e.nrows()],
+            sin: vec![0.0; e.nrows()],
+        };
+        for (i, f) in f.iter().enumerate() {
+            load.cos[n + i] = f.re;
+            load.sin[n + i] = -f.im;
+        }
+        let x = free
+            .local_index(Dof::X.global(crate::paper::DISK_NODE))
+            .unwrap();
+        let dt = response.step_size().unwrap();
+        let reference = Trapezoidal::new(&e, &a)
+            .unwrap()
+            .time_step(dt)
+            .output_states(vec![x])
+            .run(1536, load)
+            .unwrap();
+        let (ours, theirs) = (&history.x[0], &reference.states[0]);
+        assert_eq!(ours.len(), theirs.len());
+        let scale = theirs.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(scale > 1e-7, "{scale}");
+        for (a, b) in ours.iter().zip(theirs) {
+            assert!((a - b).abs() <= 1e-9 * scale, "{a} vs {b}");
+        }
     }
 }

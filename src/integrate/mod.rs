@@ -57,8 +57,11 @@
 //! linear with one factorization; the coupling is then only first-order accurate and its
 //! stability is conditional, governed by the stiffness the hook represents.
 
+mod coupled;
 mod newmark;
 mod trapezoidal;
+
+pub(crate) use coupled::{CoupledState, CoupledSystem};
 
 pub use newmark::{HarmonicLoad, Hook, Load, Newmark, NewmarkState, NoHook, Response};
 pub use trapezoidal::{StateHistory, Trapezoidal, TrapezoidalState};
