@@ -110,7 +110,7 @@ impl DofSelection {
     /// The sub-matrix of a global square matrix on the selected rows and columns.
     ///
     /// # Errors
-    /// [`Error::Numerical`] if the sparse matrix cannot be allocated.
+    /// [`Error::Numerical`](crate::Error::Numerical) if the sparse matrix cannot be allocated.
     pub fn restrict_matrix(
         &self,
         matrix: &SparseColMat<usize, f64>,
