@@ -49,8 +49,15 @@ fn entries(a: &GlobalMatrix) -> Vec<(usize, usize, f64)> {
         .collect()
 }
 
-fn max_abs<'a>(v: impl IntoIterator<Item = &'a f64>) -> f64 {
-    v.into_iter().fold(0.0, |m, x| m.max(x.abs()))
+/// Asserts two histories of one length, not negligible, equal to `tol` of their largest value.
+#[track_caller]
+fn assert_same_history(ours: &[f64], theirs: &[f64], tol: f64) {
+    assert_eq!(ours.len(), theirs.len());
+    let scale = theirs.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(scale > 1e-7, "a response to compare: {scale}");
+    for (a, b) in ours.iter().zip(theirs) {
+        assert!((a - b).abs() <= tol * scale, "{a} vs {b}");
+    }
 }
 
 #[test]
@@ -111,17 +118,8 @@ fn newmark_on_the_frozen_system_is_the_frozen_time_response() {
         .output_nodes(vec![5])
         .run()
         .unwrap();
-    for (ours, theirs) in [
-        (&history.x[0], &direct.displacements[0]),
-        (&history.y[0], &direct.displacements[1]),
-    ] {
-        assert_eq!(ours.len(), theirs.len());
-        let scale = max_abs(theirs.iter());
-        assert!(scale > 1e-7, "a response to compare: {scale}");
-        for (a, b) in ours.iter().zip(theirs.iter()) {
-            assert!((a - b).abs() <= 1e-12 * scale, "{a} vs {b}");
-        }
-    }
+    assert_same_history(&history.x[0], &direct.displacements[0], 1e-12);
+    assert_same_history(&history.y[0], &direct.displacements[1], 1e-12);
 }
 
 #[test]
@@ -173,13 +171,7 @@ fn exact_response_without_support_states_is_the_trapezoidal_rule_on_the_first_or
         .output_nodes(vec![5])
         .run()
         .unwrap();
-    let (ours, theirs) = (&history.x[0], &reference.states[0]);
-    assert_eq!(ours.len(), theirs.len());
-    let scale = max_abs(theirs.iter());
-    assert!(scale > 1e-7, "a response to compare: {scale}");
-    for (a, b) in ours.iter().zip(theirs.iter()) {
-        assert!((a - b).abs() <= 1e-9 * scale, "{a} vs {b}");
-    }
+    assert_same_history(&history.x[0], &reference.states[0], 1e-9);
 }
 
 #[test]
