@@ -6,7 +6,8 @@
 //! 70/35, 60/35, 20/30, 27/50, 8/25, 15/20, 15/20 (16 nodes, 545 mm); a rigid disk at node 7
 //! (m = 4.8 kg, Id = 1.25e-2, Ip = 2.5e-2 kg·m²); bearings at nodes 2 and 12,
 //! kxx = kyy = 1e7 N/m, cxx = cyy = 3e4 N·s/m. The tasks: damped modal at 838 rad/s (12 modes);
-//! Campbell over 50 speeds 0–2000 rad/s (6 branches), serial and with rayon; an unbalance sweep
+//! Campbell over 50 speeds 0–2000 rad/s (6 branches), serial and with rayon, solved at every speed
+//! or continued from speed to speed; an unbalance sweep
 //! of 500 frequencies; Newmark, 51 200 steps of Δt = 2π/(1024·838 s⁻¹) on the frozen system
 //! (disk translations recorded); the time response over the same 51 200 steps (the default
 //! `SupportDynamics::Exact`, as ROSS's `lsim`).
@@ -80,6 +81,13 @@ fn bench(c: &mut Criterion) {
     });
     group.bench_function("Campbell, 50 speeds, rayon", |b| {
         b.iter(|| black_box(campbell.solve().unwrap()))
+    });
+    let continued = campbell.clone().continuation(true);
+    group.bench_function("Campbell, 50 speeds, continuation, serial", |b| {
+        b.iter(|| serial.install(|| black_box(continued.solve().unwrap())))
+    });
+    group.bench_function("Campbell, 50 speeds, continuation, rayon", |b| {
+        b.iter(|| black_box(continued.solve().unwrap()))
     });
     let load = unbalance(&rotor);
     let frequencies: Vec<f64> = (0..500).map(|i| 2000.0 * i as f64 / 499.0).collect();

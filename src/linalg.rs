@@ -408,7 +408,7 @@ impl Factorization {
 /// increasing degree, reversed. `order[k]` is the vertex placed at `k`. Reduces the bandwidth of
 /// a first-order system `[q, q̇, z]` to about twice that of its blocks, the states of each node
 /// (and a controller's states) side by side.
-pub(crate) fn reverse_cuthill_mckee(a: &GlobalMatrix) -> Vec<usize> {
+pub(crate) fn reverse_cuthill_mckee<T>(a: &SparseColMat<usize, T>) -> Vec<usize> {
     let n = a.nrows();
     let mut neighbours: Vec<Vec<usize>> = vec![Vec::new(); n];
     for j in 0..n {

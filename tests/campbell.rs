@@ -490,3 +490,80 @@ fn coarse_and_fine_grids_give_the_same_critical_speeds_on_curved_branches() {
         assert!(first > if n == 5 { 0.1 } else { 0.01 } * fine.critical_speeds[0].speed);
     }
 }
+
+/// Branch frequencies of two diagrams of one sweep agree to `tol` relative (NaN where both
+/// have no mode), and so do their critical speeds.
+#[track_caller]
+fn assert_same_diagram(a: &CampbellDiagram, b: &CampbellDiagram, tol: f64) {
+    assert_eq!(a.branches.len(), b.branches.len());
+    for (x, y) in a.branches.iter().zip(&b.branches) {
+        assert_eq!(x.whirl, y.whirl);
+        for (p, q) in x.damped_frequency.iter().zip(&y.damped_frequency) {
+            assert_eq!(p.is_nan(), q.is_nan());
+            if p.is_finite() {
+                assert!((p - q).abs() <= tol * p.abs().max(1.0), "{p} vs {q}");
+            }
+        }
+    }
+    assert_eq!(a.critical_speeds.len(), b.critical_speeds.len());
+    for (x, y) in a.critical_speeds.iter().zip(&b.critical_speeds) {
+        assert_rel(x.speed, y.speed, tol);
+    }
+}
+
+#[test]
+fn continued_sweeps_are_the_full_ones() {
+    // The overhung rotor, crossing branches included, and the Rayleigh shaft against its
+    // closed form: continuing every mode from speed to speed gives the full solves' diagram.
+    let rotor = overhung_rotor();
+    let campbell = Campbell::new(&rotor)
+        .speeds(linspace(50.0, 5950.0, 60))
+        .modes(4);
+    let (full, continued) = (
+        campbell.solve().unwrap(),
+        campbell.clone().continuation(true).solve().unwrap(),
+    );
+    assert_same_diagram(&full, &continued, 1e-9);
+    let shaft = rayleigh_shaft(0.5, 0.1, 20);
+    let campbell = Campbell::new(&shaft)
+        .speeds(linspace(0.0, 8000.0, 9))
+        .modes(2);
+    let continued = campbell.clone().continuation(true).solve().unwrap();
+    assert_same_diagram(&campbell.solve().unwrap(), &continued, 1e-9);
+    let reference = synchronous_critical_speeds(&shaft, 1.0, true)[0];
+    assert_rel(
+        critical(&continued, Whirl::Forward, 1.0).speed,
+        reference,
+        1e-8,
+    );
+}
+
+#[test]
+fn continued_sweeps_through_the_exact_amb_loop_keep_the_critical_speeds_and_the_threshold() {
+    // The stability-threshold rotor: controller modes, a mode going unstable. Continued speeds
+    // judge stability on the continued modes; the threshold and the critical speeds are the
+    // full sweep's.
+    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
+    let rotor = RotorBuilder::new()
+        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
+        .disk(2, Disk::new(150.0, 10.0, 20.0))
+        .support(0, MagneticBearing::paper_table1(3.0).unwrap())
+        .support(4, MagneticBearing::paper_table1(3.0).unwrap())
+        .build()
+        .unwrap();
+    let campbell = Campbell::new(&rotor)
+        .speeds(linspace(0.0, 800.0, 17))
+        .modes(4);
+    let full = campbell.solve().unwrap();
+    let continued = campbell.clone().continuation(true).solve().unwrap();
+    let (a, b) = (
+        full.stability_threshold.expect("unstable somewhere"),
+        continued.stability_threshold.expect("unstable somewhere"),
+    );
+    assert_rel(a, b, 1e-9);
+    assert_eq!(full.stable, continued.stable);
+    assert_eq!(full.critical_speeds.len(), continued.critical_speeds.len());
+    for (x, y) in full.critical_speeds.iter().zip(&continued.critical_speeds) {
+        assert_rel(x.speed, y.speed, 1e-9);
+    }
+}

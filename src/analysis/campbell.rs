@@ -1,6 +1,8 @@
 //! Campbell diagram: modal analyses over a speed range, with modes tracked across speeds.
 //!
-//! Each speed is solved independently (in parallel with the `rayon` feature). Branches start as
+//! Each speed is solved independently (in parallel with the `rayon` feature), or, with
+//! [`Campbell::continuation`], continued from the speed before (see *Continuation* below).
+//! Branches start as
 //! the lowest modes at the first speed and are continued from speed to speed by the modal
 //! assurance criterion (MAC) of the complex shapes' translations, less a penalty on the relative
 //! frequency change: the pair (branch, new mode) with the best score is matched first, then the
@@ -41,6 +43,19 @@
 //! the smallest bracket found and [`CriticalSpeed::accuracy`] that bracket's width, a bound on
 //! the error as long as the branch is continuous. With the `rayon` feature the crossings are
 //! refined in parallel.
+//!
+//! **Continuation.** Neighbouring speeds have nearly the same modes: instead of a full
+//! eigensolution, each mode of the previous speed (nearly equal pairs together) is refined at
+//! the new speed by subspace inverse iteration on the pencil `K' + λD' + λ²M` (with the
+//! support states) shifted to its previous eigenvalue and started from its previous shape,
+//! then a Rayleigh–Ritz step: one sparse factorization and four solves per mode rather than the
+//! dense decomposition of all `2n + n_z` eigenvalues. A speed is solved in full instead where
+//! the result cannot be trusted: the first speed of each chunk (one per rayon thread), speed 0,
+//! supports evaluated at each mode's frequency, a failed iteration, two modes on one
+//! eigenvalue, a backward error above `RESIDUAL_TOLERANCE`, a mode no longer oscillatory, or a
+//! shape whose MAC with the previous one is below [`CONTINUATION_MAC`](super::CONTINUATION_MAC).
+//! A continued speed judges stability on the continued modes only: a mode outside them (a
+//! real root, a higher mode) that goes unstable is seen at the next full solve.
 //!
 //! The **stability threshold** is the lowest speed at which some eigenvalue has a
 //! positive real part beyond [`STABILITY_MARGIN`](super::modal::STABILITY_MARGIN), interpolated
@@ -159,6 +174,7 @@ pub struct Campbell<'a> {
     orders: Vec<f64>,
     tolerance: f64,
     max_iterations: usize,
+    continuation: bool,
 }
 
 impl<'a> Campbell<'a> {
@@ -172,6 +188,7 @@ impl<'a> Campbell<'a> {
             orders: vec![1.0],
             tolerance: CRITICAL_SPEED_TOLERANCE,
             max_iterations: CRITICAL_SPEED_ITERATIONS,
+            continuation: false,
         }
     }
 
@@ -230,6 +247,18 @@ impl<'a> Campbell<'a> {
         self
     }
 
+    /// Continues the modes from speed to speed instead of solving every speed in full (default
+    /// off): at each speed, each mode of the previous one by inverse iteration on the pencil
+    /// shifted to its previous eigenvalue, from its previous shape (module docs, *Continuation*);
+    /// a full solve at the first speed of each chunk of speeds (one chunk per rayon thread)
+    /// and wherever the continuation cannot be trusted. Several times faster on small and
+    /// medium models; the stability verdict at a continued speed covers the continued modes
+    /// only ([`Stability::complete`](super::Stability::complete) is false there).
+    pub fn continuation(mut self, on: bool) -> Self {
+        self.continuation = on;
+        self
+    }
+
     /// Runs the sweep.
     ///
     /// # Errors
@@ -264,9 +293,22 @@ impl<'a> Campbell<'a> {
         // Extra candidate modes so that a branch can be followed past a crossing.
         let candidates = self.modes.saturating_mul(2).saturating_add(4);
         let prepared = self.modal.clone().modes(candidates).prepare()?;
-        let solutions = map_all(&self.speeds, |&w| prepared.solve_at(w))
-            .into_iter()
-            .collect::<Result<Vec<_>>>()?;
+        let solutions = if self.continuation {
+            let chunks: Vec<&[f64]> = self
+                .speeds
+                .chunks(chunk_length(self.speeds.len()))
+                .collect();
+            map_all(&chunks, |chunk| continued(&prepared, chunk))
+                .into_iter()
+                .collect::<Result<Vec<_>>>()?
+                .into_iter()
+                .flatten()
+                .collect()
+        } else {
+            map_all(&self.speeds, |&w| prepared.solve_at(w))
+                .into_iter()
+                .collect::<Result<Vec<_>>>()?
+        };
         let tracking = track(&solutions, self.modes);
         let brackets = brackets(&self.speeds, &solutions, &tracking, &self.orders);
         let mut critical_speeds = map_all(&brackets, |b| {
@@ -301,6 +343,32 @@ impl<'a> Campbell<'a> {
             solver: prepared.solver(),
         })
     }
+}
+
+/// The solutions at `speeds` in order: a full solve at the first, then each continued from the
+/// one before ([`PreparedModal::continue_from`]) or, where that is not trusted, solved in full.
+fn continued(prepared: &PreparedModal<'_>, speeds: &[f64]) -> Result<Vec<ModalSolution>> {
+    let mut out: Vec<ModalSolution> = Vec::with_capacity(speeds.len());
+    for &w in speeds {
+        let next = match out.last() {
+            Some(previous) => prepared.continue_from(w, previous)?,
+            None => None,
+        };
+        out.push(match next {
+            Some(solution) => solution,
+            None => prepared.solve_at(w)?,
+        });
+    }
+    Ok(out)
+}
+
+/// Speeds per chunk of a continued sweep of `n` speeds: one chunk per rayon thread.
+fn chunk_length(n: usize) -> usize {
+    #[cfg(feature = "rayon")]
+    let threads = rayon::current_num_threads().max(1);
+    #[cfg(not(feature = "rayon"))]
+    let threads = 1;
+    n.div_ceil(threads).max(1)
 }
 
 /// `f` of every item, in order: in parallel with the `rayon` feature.

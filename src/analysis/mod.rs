@@ -18,9 +18,9 @@ pub use campbell::{Branch, Campbell, CampbellDiagram, CriticalSpeed};
 pub use frequency_response::{Excitation, FrequencyResponse, Receptance};
 pub use harmonic::HarmonicResponse;
 pub use modal::{
-    AUTO_DENSE_LIMIT, DEFAULT_MAX_DAMPING_RATIO, DEFAULT_MEMORY_LIMIT, EigenSolver, Modal,
-    ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE, RESIDUAL_TOLERANCE, STABILITY_MARGIN,
-    Stability, SupportPolicy, WHIRL_RATIO_TOLERANCE, Whirl,
+    AUTO_DENSE_LIMIT, CONTINUATION_MAC, DEFAULT_MAX_DAMPING_RATIO, DEFAULT_MEMORY_LIMIT,
+    EigenSolver, Modal, ModalSolution, Mode, PreparedModal, REAL_ROOT_TOLERANCE,
+    RESIDUAL_TOLERANCE, STABILITY_MARGIN, Stability, SupportPolicy, WHIRL_RATIO_TOLERANCE, Whirl,
 };
 pub use sensitivity::{
     AxisSensitivity, Crossing, Sensitivity, SensitivitySolution, ZONE_LIMITS, Zone,

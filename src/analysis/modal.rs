@@ -98,6 +98,10 @@ pub const RESIDUAL_TOLERANCE: f64 = 1e-8;
 /// [`ModalSolution::heavily_damped`] instead of [`ModalSolution::modes`].
 pub const DEFAULT_MAX_DAMPING_RATIO: f64 = 0.99;
 
+/// Least MAC between a continued mode and its previous shape for a Campbell continuation to be
+/// trusted ([`Campbell::continuation`](super::Campbell::continuation)).
+pub const CONTINUATION_MAC: f64 = 0.9;
+
 /// State-space dimension (2 × free lateral DOFs + support states) up to which
 /// [`EigenSolver::Auto`] takes the dense solver. Measured (benches/modal.rs, `crossover`, on
 /// shafts with two disks): the dense solve of every eigenvalue and the shift-invert solve of
@@ -738,6 +742,139 @@ impl PreparedModal<'_> {
         Ok(solution)
     }
 
+    /// The modes of `previous` continued to spin `speed` (a neighbouring speed): each pair
+    /// (nearly equal ones together) by inverse iteration on the pencil at the new speed,
+    /// shifted to its previous eigenvalue and started from its previous shape
+    /// ([`FreeMatrices::refine_cluster`]), instead of a full eigensolution. `None` where that
+    /// cannot be trusted, for a full solve instead: supports evaluated at each mode's own
+    /// frequency (the mode-frequency iteration), an iteration that fails, a continued pair
+    /// whose shape has changed (MAC below [`CONTINUATION_MAC`]), whose backward error exceeds
+    /// [`RESIDUAL_TOLERANCE`], that is no longer oscillatory, or two pairs that converge to
+    /// one eigenvalue. The stability verdict covers the continued pairs only
+    /// (`complete = false`; no real roots).
+    pub(super) fn continue_from(
+        &self,
+        speed: f64,
+        previous: &ModalSolution,
+    ) -> Result<Option<ModalSolution>> {
+        crate::limits::SPEED.check_magnitude("modal analysis: speed", speed)?;
+        let cfg = &self.config;
+        let exact = cfg.policy == SupportPolicy::Exact;
+        let frequency_matched = self.rotor.supports().iter().any(|s| {
+            s.support.is_frequency_dependent()
+                && !(exact && s.support.dynamics().is_some())
+                && cfg.policy != SupportPolicy::RunningSpeed
+        });
+        if frequency_matched || speed == 0.0 {
+            return Ok(None);
+        }
+        let terms = support_terms(self.rotor, &self.free, |s| {
+            if exact && s.support.dynamics().is_some() {
+                SupportEvaluation::Dynamic
+            } else {
+                SupportEvaluation::At(speed.abs())
+            }
+        })?;
+        let (k, d) = self.matrices.pencil_matrices(speed, &terms)?;
+        let before: Vec<&Mode> = previous
+            .modes
+            .iter()
+            .chain(&previous.heavily_damped)
+            .collect();
+        let mut done = vec![false; before.len()];
+        let mut pairs: Vec<Option<(Complex64, Vec<Complex64>)>> = vec![None; before.len()];
+        for j in 0..before.len() {
+            if done[j] {
+                continue;
+            }
+            let lambda = before[j].eigenvalue;
+            let cluster: Vec<usize> = (j..before.len())
+                .filter(|&i| {
+                    !done[i] && (before[i].eigenvalue - lambda).norm() <= 1e-6 * lambda.norm()
+                })
+                .collect();
+            let start: Vec<(Complex64, Vec<Complex64>)> = cluster
+                .iter()
+                .map(|&i| {
+                    (
+                        before[i].eigenvalue,
+                        self.free.restrict_vector(&before[i].shape),
+                    )
+                })
+                .collect();
+            let Some(refined) = self.matrices.refine_cluster(&terms, &k, &d, &start) else {
+                return Ok(None);
+            };
+            for (&i, pair) in cluster.iter().zip(refined) {
+                done[i] = true;
+                pairs[i] = Some(pair);
+            }
+        }
+        let n = self.free.len();
+        let (values, shapes): (Vec<Complex64>, Vec<Vec<Complex64>>) =
+            pairs.into_iter().flatten().unzip();
+        let residuals: Vec<f64> = values
+            .iter()
+            .zip(&shapes)
+            .map(|(&l, q)| self.matrices.residual(speed, &terms, l, q))
+            .collect();
+        let distinct = values.iter().enumerate().all(|(a, x)| {
+            values[a + 1..]
+                .iter()
+                .all(|y| (x - y).norm() > 1e-8 * x.norm())
+        });
+        let trusted = values.len() == before.len()
+            && distinct
+            && residuals.iter().all(|&r| r <= RESIDUAL_TOLERANCE)
+            && values.iter().all(|l| l.im > REAL_ROOT_TOLERANCE * l.norm());
+        if !trusted {
+            return Ok(None);
+        }
+        let system = Eigenpairs {
+            vectors: Mat::from_fn(n, shapes.len(), |i, j| shapes[j][i]),
+            values,
+            residuals,
+            complete: false,
+            solver: previous.solver,
+        };
+        let (candidates, _) = Self::classify(&system);
+        let mut modes = Vec::with_capacity(candidates.len());
+        for c in &candidates {
+            let mode = self.mode(speed, &system, c, None);
+            let prior = before[c.index];
+            if mac(&mode.shape, &prior.shape) < CONTINUATION_MAC {
+                return Ok(None);
+            }
+            modes.push(mode);
+        }
+        let verdict = Verdict::of(modes.iter().map(|m| (m.eigenvalue, m.residual)), &[]);
+        let (modes, heavily_damped): (Vec<Mode>, Vec<Mode>) = modes
+            .into_iter()
+            .partition(|m| m.damping_ratio <= cfg.max_damping_ratio);
+        let least_damped = modes
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.damping_ratio.total_cmp(&b.1.damping_ratio))
+            .map(|(i, _)| i);
+        let solution = ModalSolution {
+            speed,
+            modes,
+            heavily_damped,
+            overdamped: Vec::new(),
+            solver: previous.solver,
+            stability: Stability {
+                max_real_part: verdict.max_real_part,
+                stable: verdict.stable,
+                least_damped,
+                complete: false,
+                residual: verdict.residual,
+                reliable: verdict.residual <= RESIDUAL_TOLERANCE,
+            },
+        };
+        crate::error::finite_results("modal analysis", solution.numbers())?;
+        Ok(Some(solution))
+    }
+
     /// The `wanted` lowest modes with ζ ≤ the limit, the heavily damped pairs and the real
     /// roots at one evaluation of the supports, whether every eigenvalue was computed, and the
     /// stability verdict over all computed eigenvalues. The shift-invert solver asks for more
@@ -1090,5 +1227,45 @@ mod tests {
             normalized[Dof::ThetaX as usize],
             Complex64::new(-0.125, -0.25)
         );
+    }
+
+    /// A step of the continuation is taken (not refused) on a smooth sweep, its modes are the
+    /// full solve's, and it is refused where the modes change too much (or at rest, always
+    /// solved in full).
+    #[test]
+    fn continuation_steps_give_the_full_solves_modes() {
+        let rotor = crate::paper::rotor(3.0).unwrap();
+        let prepared = Modal::new(&rotor).modes(8).prepare().unwrap();
+        let before = prepared.solve_at(800.0).unwrap();
+        let continued = prepared
+            .continue_from(840.0, &before)
+            .unwrap()
+            .expect("continued");
+        let full = prepared.solve_at(840.0).unwrap();
+        assert!(!continued.stability.complete && full.stability.complete);
+        for mode in &continued.modes {
+            let nearest = full
+                .modes
+                .iter()
+                .chain(&full.heavily_damped)
+                .map(|m| (m.eigenvalue - mode.eigenvalue).norm() / mode.eigenvalue.norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(nearest < 1e-9, "{} off by {nearest:e}", mode.eigenvalue);
+            assert!(mode.residual <= RESIDUAL_TOLERANCE);
+        }
+        let steel = crate::Material::paper_steel();
+        let plain = crate::RotorBuilder::new()
+            .shaft(crate::ShaftSegment::solid(0.6, 0.04, &steel).with_elements(6))
+            .support(0, crate::LinearBearing::isotropic(1e7, 100.0).unwrap())
+            .support(6, crate::LinearBearing::isotropic(1e7, 100.0).unwrap())
+            .build()
+            .unwrap();
+        let prepared = Modal::new(&plain).modes(4).prepare().unwrap();
+        let rest = prepared.solve_at(0.0).unwrap();
+        assert!(prepared.continue_from(0.0, &rest).unwrap().is_none());
+        // A jump from rest to 2e5 rad/s: gyroscopic stiffening has changed the modes past
+        // recognition, and the continuation says so.
+        assert!(prepared.continue_from(50.0, &rest).unwrap().is_some());
+        assert!(prepared.continue_from(2e5, &rest).unwrap().is_none());
     }
 }

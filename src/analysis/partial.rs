@@ -40,7 +40,9 @@ use super::axisymmetric::Pairing;
 use super::system::{FreeMatrices, SupportTerms, add_product, check_memory};
 use crate::error::{Error, Result};
 use crate::linalg::from_triplets;
-use crate::linalg::{SparseLu, dense_eigen, ruiz_equilibrate};
+use crate::linalg::{
+    BandLu, SparseLu, band_suits, bandwidths, dense_eigen, reverse_cuthill_mckee, ruiz_equilibrate,
+};
 use crate::model::GlobalMatrix;
 use faer::Mat;
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -223,7 +225,7 @@ impl FreeMatrices {
     /// Rayleigh–Ritz step on the block, so that nearly equal eigenvalues separate instead of
     /// mixing. Returns the refined pairs in the order of `start` (each matched to the nearest
     /// start value); `None` if `S(σ)` cannot be factored or the block degenerates.
-    fn refine_cluster(
+    pub(super) fn refine_cluster(
         &self,
         terms: &SupportTerms,
         k: &GlobalMatrix,
@@ -273,9 +275,7 @@ impl FreeMatrices {
             }
             offset += axis.n_states();
         }
-        let s_matrix =
-            faer::sparse::SparseColMat::try_new_from_triplets(n + ns, n + ns, &t).ok()?;
-        let lu = s_matrix.sp_lu().ok()?;
+        let lu = ComplexLu::new(n + ns, &t)?;
         // T x = (Â − σE)⁻¹ E x on full states [q, v, z].
         let apply = |x: &[Complex64]| -> Vec<Complex64> {
             let (xq, rest) = x.split_at(n);
@@ -284,9 +284,8 @@ impl FreeMatrices {
             add_product(&self.m, xv, &mut top, -one);
             add_product(d, xq, &mut top, -one);
             add_product(&self.m, xq, &mut top, -sigma);
-            let mut rhs =
-                faer::Col::<Complex64>::from_fn(n + ns, |i| if i < n { top[i] } else { xz[i - n] });
-            faer::linalg::solvers::Solve::solve_in_place(&lu, rhs.as_mat_mut());
+            let mut rhs: Vec<Complex64> = top.iter().chain(xz).copied().collect();
+            lu.solve_in_place(&mut rhs);
             (0..n)
                 .map(|i| rhs[i])
                 .chain((0..n).map(|i| xq[i] + sigma * rhs[i]))
@@ -387,6 +386,76 @@ impl FreeMatrices {
             }
         }
         Ok((values, real))
+    }
+}
+
+/// A complex sparse square matrix factored for solves: banded LU when banded in its own order or
+/// after a reverse Cuthill–McKee reordering ([`band_suits`]), faer's sparse LU otherwise.
+enum ComplexLu {
+    Banded {
+        lu: BandLu<Complex64>,
+        /// `order[k]`: the row of the matrix at row `k` of the band (`None`: the identity).
+        order: Option<Vec<usize>>,
+    },
+    Sparse(faer::sparse::linalg::solvers::Lu<usize, Complex64>),
+}
+
+impl ComplexLu {
+    /// Factors the matrix of order `n` with entries `t` (summed); `None` if it is singular.
+    fn new(n: usize, t: &[Triplet<usize, usize, Complex64>]) -> Option<Self> {
+        let band = |at: &dyn Fn(usize) -> usize| -> Option<BandLu<Complex64>> {
+            let (kl, ku) = bandwidths(t.iter().map(|e| (at(e.row), at(e.col))));
+            if !band_suits(n, kl, ku, t.len()) {
+                return None;
+            }
+            let mut lu = BandLu::zeros(n, kl, ku);
+            for e in t {
+                lu.add(at(e.row), at(e.col), e.val);
+            }
+            Some(lu)
+        };
+        let (mut lu, order) = match band(&|i| i) {
+            Some(lu) => (lu, None),
+            None => {
+                let a = faer::sparse::SparseColMat::try_new_from_triplets(n, n, t).ok()?;
+                let order = reverse_cuthill_mckee(&a);
+                let mut position = vec![0; n];
+                for (k, &i) in order.iter().enumerate() {
+                    position[i] = k;
+                }
+                match band(&|i| position[i]) {
+                    Some(lu) => (lu, Some(order)),
+                    None => return a.sp_lu().ok().map(Self::Sparse),
+                }
+            }
+        };
+        lu.equilibrate();
+        lu.factor().ok()?;
+        Some(Self::Banded { lu, order })
+    }
+
+    /// Solves in place (`b` on entry, `x` on return).
+    fn solve_in_place(&self, b: &mut [Complex64]) {
+        match self {
+            Self::Banded { lu, order: None } => lu.solve_in_place(b),
+            Self::Banded {
+                lu,
+                order: Some(order),
+            } => {
+                let mut p: Vec<Complex64> = order.iter().map(|&i| b[i]).collect();
+                lu.solve_in_place(&mut p);
+                for (&v, &i) in p.iter().zip(order) {
+                    b[i] = v;
+                }
+            }
+            Self::Sparse(lu) => {
+                let mut col = faer::Col::<Complex64>::from_fn(b.len(), |i| b[i]);
+                faer::linalg::solvers::Solve::solve_in_place(lu, col.as_mat_mut());
+                for (x, v) in b.iter_mut().zip(col.iter()) {
+                    *x = *v;
+                }
+            }
+        }
     }
 }
 
