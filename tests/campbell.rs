@@ -122,19 +122,24 @@ fn branches_keep_their_identity_through_crossings() {
     assert!(crossed, "the test needs two crossing branches");
 }
 
-#[test]
-fn stability_threshold_separates_stable_from_unstable_speeds() {
-    // Heavy disk with a large polar inertia on two Table 1 magnetic bearings: stable at rest;
-    // spinning drives the backward tilt mode down into the band below 126 rad/s where the
-    // loop's damping is negative.
+/// A heavy disk with a large polar inertia on a stiff shaft, on two Table 1 magnetic bearings.
+fn heavy_disk_on_magnetic_bearings() -> Rotor {
     let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
-    let rotor = RotorBuilder::new()
+    RotorBuilder::new()
         .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
         .disk(2, Disk::new(150.0, 10.0, 20.0))
         .support(0, MagneticBearing::paper_table1(3.0).unwrap())
         .support(4, MagneticBearing::paper_table1(3.0).unwrap())
         .build()
-        .unwrap();
+        .unwrap()
+}
+
+#[test]
+fn stability_threshold_separates_stable_from_unstable_speeds() {
+    // Heavy disk with a large polar inertia on two Table 1 magnetic bearings: stable at rest;
+    // spinning drives the backward tilt mode down into the band below 126 rad/s where the
+    // loop's damping is negative.
+    let rotor = heavy_disk_on_magnetic_bearings();
     let speeds = linspace(0.0, 800.0, 17);
     let step = speeds[1] - speeds[0];
     let diagram = Campbell::new(&rotor)
@@ -543,14 +548,7 @@ fn continued_sweeps_through_the_exact_amb_loop_keep_the_critical_speeds_and_the_
     // The stability-threshold rotor: controller modes, a mode going unstable. Continued speeds
     // judge stability on the continued modes; the threshold and the critical speeds are the
     // full sweep's.
-    let stiff = Material::new("stiff", 10.0, 2e14, ShearProperty::PoissonRatio(0.3));
-    let rotor = RotorBuilder::new()
-        .shaft(ShaftSegment::solid(0.4, 0.1, &stiff).with_elements(4))
-        .disk(2, Disk::new(150.0, 10.0, 20.0))
-        .support(0, MagneticBearing::paper_table1(3.0).unwrap())
-        .support(4, MagneticBearing::paper_table1(3.0).unwrap())
-        .build()
-        .unwrap();
+    let rotor = heavy_disk_on_magnetic_bearings();
     let campbell = Campbell::new(&rotor)
         .speeds(linspace(0.0, 800.0, 17))
         .modes(4);

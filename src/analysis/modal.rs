@@ -718,11 +718,7 @@ impl PreparedModal<'_> {
                 &roots,
             );
         }
-        let least_damped = modes
-            .iter()
-            .enumerate()
-            .min_by(|a, b| a.1.damping_ratio.total_cmp(&b.1.damping_ratio))
-            .map(|(i, _)| i);
+        let least_damped = least_damped(&modes);
         let solution = ModalSolution {
             speed,
             modes,
@@ -851,11 +847,7 @@ impl PreparedModal<'_> {
         let (modes, heavily_damped): (Vec<Mode>, Vec<Mode>) = modes
             .into_iter()
             .partition(|m| m.damping_ratio <= cfg.max_damping_ratio);
-        let least_damped = modes
-            .iter()
-            .enumerate()
-            .min_by(|a, b| a.1.damping_ratio.total_cmp(&b.1.damping_ratio))
-            .map(|(i, _)| i);
+        let least_damped = least_damped(&modes);
         let solution = ModalSolution {
             speed,
             modes,
@@ -1076,6 +1068,15 @@ impl PreparedModal<'_> {
             shape,
         }
     }
+}
+
+/// The index of the mode with the smallest damping ratio.
+fn least_damped(modes: &[Mode]) -> Option<usize> {
+    modes
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.damping_ratio.total_cmp(&b.1.damping_ratio))
+        .map(|(i, _)| i)
 }
 
 /// [`Error::Numerical`] unless every eigenvalue is finite (an eigenvalue of the shift-inverted
