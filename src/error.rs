@@ -152,6 +152,19 @@ pub enum Error {
         /// = -0.1: must be finite and > 0"` (entry indices from 0).
         message: String,
     },
+    /// A study file (TOML, feature `study`) that is not a valid study: a syntax error, an
+    /// unknown key, a value of the wrong type, or a parameter or output the study rejects.
+    #[error("{path} line {line}, column {column}: {message}")]
+    StudyFile {
+        /// The file's path as given (`"study file"` for text without a file).
+        path: String,
+        /// Line of the offending entry, from 1.
+        line: usize,
+        /// Column of the offending entry, from 1, in characters.
+        column: usize,
+        /// What is wrong, naming the entry (`parameter[1]: …`).
+        message: String,
+    },
     /// A time integration that diverged: a non-finite value or growth past the bound.
     #[error(
         "time integration diverged at t = {} s (step {step}): DOF {dof} reached {value:e}",

@@ -92,6 +92,8 @@ pub mod plot;
 pub mod post;
 mod quadrature;
 pub mod section;
+#[cfg(feature = "study")]
+pub mod study;
 pub mod support;
 pub mod thermal;
 pub mod units;

@@ -10,6 +10,8 @@ mod cli;
 #[cfg(feature = "cli")]
 mod cli_report;
 #[cfg(feature = "cli")]
+mod cli_study;
+#[cfg(feature = "cli")]
 mod cli_ucs_stability;
 mod common;
 mod critical_speed_map;
@@ -40,6 +42,8 @@ mod post;
 mod properties;
 mod sampled_control;
 mod statics;
+#[cfg(feature = "study")]
+mod study;
 mod tapered;
 mod thermal_bow;
 mod thermal_losses;

@@ -151,7 +151,7 @@ mod magnetic;
 mod mass;
 mod material;
 mod shaft;
-mod source;
+pub(crate) mod source;
 
 pub use bearing::{Coefficient, LinearBearingEntry};
 pub use constraint::{ConstraintEntry, ConstraintKind};

@@ -268,7 +268,7 @@ pub(super) fn non_finite_number(text: &str) -> Option<Error> {
 
 /// A syntax or type error of the toml crate, positioned in `text`, its message prefixed by
 /// the key path it is about (the table or entry, and the key where the error has one).
-pub(super) fn parse_error(text: &str, error: &toml::de::Error) -> Error {
+pub(crate) fn parse_error(text: &str, error: &toml::de::Error) -> Error {
     let (line, column, path) = match error.span() {
         Some(span) => {
             let (line, column) = line_column(text, span.start);
@@ -445,7 +445,7 @@ fn keys_named_by(error: &Error) -> Vec<&str> {
 }
 
 /// 1-based line and column (in characters) of byte `offset` of `text`.
-fn line_column(text: &str, offset: usize) -> (usize, usize) {
+pub(crate) fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let mut offset = offset.min(text.len());
     while !text.is_char_boundary(offset) {
         offset -= 1;

@@ -72,6 +72,8 @@ mod level_one;
 mod mode_shape;
 mod polar;
 mod sensitivity;
+#[cfg(feature = "study")]
+mod study;
 
 pub use axes::Scale;
 pub use campbell::CampbellFigure;

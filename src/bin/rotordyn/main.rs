@@ -12,6 +12,7 @@
 //! rotordyn matrices    MODEL --out DIR [--frequency W] [--speed W] [--format mtx|csv|both] [--dofs D]
 //! rotordyn ucs         MODEL [--stiffness START:STOP:N] [--modes N] [--at-rest] [--plot DIR]
 //! rotordyn stability   MODEL --speed W [--node K] [--q-max Q] [--power P --diameter D …]... [--plot DIR]
+//! rotordyn study       SPEC --out FILE.csv [--cases START:STOP] [--threads N] [--quiet] [--plot DIR]
 //! ```
 //!
 //! A thin layer over the library (feature `cli`): parse the arguments, read the model file
@@ -39,6 +40,7 @@ mod output;
 mod sensitivity;
 mod stability;
 mod statics;
+mod study;
 mod transient;
 mod ucs;
 mod unbalance;
@@ -100,6 +102,11 @@ enum Command {
     /// Matrix Market (.mtx) and/or CSV files in a folder, with dofs.csv mapping rows to
     /// nodes and DOFs; the JSON lists the files.
     Matrices(matrices::MatricesArgs),
+    /// Parameter study from a study file (TOML, docs/studies.md): grid, list or seeded Monte
+    /// Carlo cases of a model file (or of the paper's study), run on every core with a
+    /// progress bar on stderr; the table (one row per case) to --out as CSV, the columns'
+    /// statistics as JSON, percentile bands and histograms with --plot. SI units.
+    Study(study::StudyArgs),
 }
 
 /// Runs the command and prints its output, speeds and frequencies in `--unit`, or says what
@@ -117,6 +124,12 @@ fn run(cli: &Cli) -> Result<(), Failure> {
         Command::Matrices(args) => print(printed, &matrices::run(args, unit)?),
         Command::Ucs(args) => print(printed, &ucs::run(args, unit)?),
         Command::Stability(args) => print(printed, &stability::run(args, unit)?),
+        Command::Study(args) => match printed {
+            Some(_) => Err(Failure::Input(
+                "--unit does not apply to study: its table and statistics are SI (rad/s)".into(),
+            )),
+            None => print(None, &study::run(args)?),
+        },
     }
 }
 
