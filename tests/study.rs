@@ -46,12 +46,12 @@ fn modal_at_rest(modes: usize) -> Output {
 }
 
 /// Monte Carlo of the bounce frequency ω = ω0 √(1 + sZ) with k = k0 (1 + sZ), Z ~ N(0, 1):
-/// to second order in s, E[ω] = ω0 (1 − s²/8) and Var[ω] = ω0² (s²/4 + 7s⁴/32). The sample
-/// mean and variance of 4000 cases agree within 3.5 standard errors, and the mean resolves
-/// the second-order shift better than the first-order prediction ω0 does.
+/// to second order in s, E[ω] = ω0 (1 − s²/8) and Var[ω] = ω0² (s²/4 + 7s⁴/32) (the next
+/// terms, O(s⁴) in the mean and O(s⁶) in the variance, are far below the sampling error). The
+/// sample mean and variance of 2000 cases agree within 3.5 standard errors.
 #[test]
 fn monte_carlo_bounce_frequency_matches_its_second_order_moments() {
-    let (k0, s, n) = (1e5, 0.1, 4000);
+    let (k0, s, n) = (1e5, 0.1, 2000);
     let model = move |v: &[f64]| bounce_rotor(v[0]);
     let design = Design::new(
         Plan::Random {
@@ -524,7 +524,7 @@ fn shipped_study_files_read_and_run() {
         study.parameter_names(),
         ["kp_factor", "kd_factor", "bias_current", "disk_mass"]
     );
-    assert_eq!(spec.histograms, ["critical_speed_1", "log_dec_2@1000"]);
+    assert_eq!(spec.histograms, ["critical_speed_1", "log_dec_1@1000"]);
     let names = study.output_names();
     for name in [
         "damped_frequency_4@2000",

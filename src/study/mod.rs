@@ -9,7 +9,7 @@
 //!   file whose numbers the parameters set by [`KeyPath`], or any closure building a
 //!   [`CaseModel`]) and the [`Output`]s collected of it: modal frequencies and log decs at
 //!   speeds, critical speeds, unbalance amplitudes at probes, sensitivity peaks;
-//! - [`PaperOutputs`]: cases of the paper's study ([`paper::run_case`](crate::paper::run_case))
+//! - [`PaperOutputs`]: cases of the paper's study ([`paper::study::run_case`](crate::paper::study::run_case))
 //!   and their summaries;
 //! - anything else implementing [`Evaluate`].
 //!

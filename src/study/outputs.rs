@@ -4,7 +4,7 @@ use super::model::{CaseModel, StudyModel};
 use crate::analysis::{Probe, Sensitivity, UnbalanceResponse};
 use crate::error::{Error, Result};
 use crate::paper::study::{self as paper, Case, StudySettings, Variant};
-use crate::{Campbell, Modal, Whirl};
+use crate::{Campbell, CampbellDiagram, Whirl};
 
 /// A case's outputs: one value per column, `None` where the case has none (a critical
 /// speed beyond the speed range, fewer modes than asked): an empty cell of the CSV.
@@ -35,19 +35,20 @@ pub trait Evaluate: Sync {
 /// probes from 0.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Output {
-    /// Damped modal analysis at each speed ([`Modal`], the model's damping): the `modes`
-    /// lowest modes by damped frequency with damping ratio ζ ≤ `max_damping_ratio`, columns
-    /// `damped_frequency_K@W` \[rad/s\] and `log_dec_K@W` \[-\] for K = 1..=modes at each
-    /// speed W. (An AMB rotor's heavily damped rigid-body modes, ζ ≈ 0.9 on the paper rotor,
-    /// come and go across cases as their ζ crosses the bound; a bound below theirs keeps the
-    /// mode numbers on the bending modes.)
+    /// Damped modal analysis at each speed, modes tracked across the speeds ([`Campbell`],
+    /// the model's damping): branch K is the K-th lowest mode with damping ratio ζ ≤
+    /// `max_damping_ratio` at the first speed, followed to the others by the MAC of its shape;
+    /// columns `damped_frequency_K@W` \[rad/s\] and `log_dec_K@W` \[-\] for K = 1..=modes at
+    /// each speed W (none where the branch has no mode). (An AMB rotor's heavily damped
+    /// rigid-body modes, ζ ≈ 0.9 on the paper rotor, come and go across cases as their ζ
+    /// crosses the bound; a bound below theirs keeps the branches on the bending modes.)
     Modal {
-        /// Spin speeds \[rad/s\].
+        /// Spin speeds \[rad/s\], increasing.
         speeds: Vec<f64>,
-        /// Modes per speed.
+        /// Modes (branches) tracked.
         modes: usize,
         /// Largest damping ratio of a mode counted
-        /// ([`Modal::max_damping_ratio`]; default
+        /// ([`Campbell::max_damping_ratio`]; default
         /// [`DEFAULT_MAX_DAMPING_RATIO`](crate::analysis::DEFAULT_MAX_DAMPING_RATIO)).
         max_damping_ratio: f64,
     },
@@ -155,23 +156,20 @@ impl Output {
                 modes,
                 max_damping_ratio,
             } => {
-                let mut modal = Modal::new(rotor)
-                    .modes(*modes)
-                    .max_damping_ratio(*max_damping_ratio);
-                if let Some(c) = &case.damping {
-                    modal = modal.damping(c);
-                }
-                let prepared = modal.prepare()?;
-                let mut row = Vec::with_capacity(2 * modes * speeds.len());
-                for &w in speeds {
-                    let solution = prepared.solve_at(w)?;
-                    for k in 0..*modes {
-                        let mode = solution.modes.get(k);
-                        row.push(mode.map(|m| m.damped_frequency));
-                        row.push(mode.map(|m| m.log_dec));
-                    }
-                }
-                Ok(row)
+                let diagram = campbell(case, speeds, *modes, *max_damping_ratio, &[])?;
+                let branches = &diagram.branches;
+                let value = |v: f64| v.is_finite().then_some(v);
+                Ok((0..speeds.len())
+                    .flat_map(|i| {
+                        (0..*modes).flat_map(move |k| {
+                            let branch = branches.get(k);
+                            [
+                                branch.and_then(|b| value(b.damped_frequency[i])),
+                                branch.and_then(|b| value(b.log_dec[i])),
+                            ]
+                        })
+                    })
+                    .collect())
             }
             Output::CriticalSpeeds {
                 speeds,
@@ -181,15 +179,7 @@ impl Output {
                 forward_only,
                 max_damping_ratio,
             } => {
-                let mut campbell = Campbell::new(rotor)
-                    .speeds(speeds.clone())
-                    .modes(*modes)
-                    .orders(&[*order])
-                    .max_damping_ratio(*max_damping_ratio);
-                if let Some(c) = &case.damping {
-                    campbell = campbell.damping(c);
-                }
-                let diagram = campbell.solve()?;
+                let diagram = campbell(case, speeds, *modes, *max_damping_ratio, &[*order])?;
                 let mut found = diagram
                     .critical_speeds
                     .iter()
@@ -237,6 +227,26 @@ impl Output {
             }
         }
     }
+}
+
+/// The Campbell diagram of `case` (its damping) over `speeds`: `modes` branches of modes with
+/// ζ ≤ `zeta`, crossings with the lines of `orders`.
+fn campbell(
+    case: &CaseModel,
+    speeds: &[f64],
+    modes: usize,
+    zeta: f64,
+    orders: &[f64],
+) -> Result<CampbellDiagram> {
+    let mut campbell = Campbell::new(&case.rotor)
+        .speeds(speeds.to_vec())
+        .modes(modes)
+        .orders(orders)
+        .max_damping_ratio(zeta);
+    if let Some(c) = &case.damping {
+        campbell = campbell.damping(c);
+    }
+    campbell.solve()
 }
 
 /// The unbalance of `case`, or the error of an unbalance output without one.
