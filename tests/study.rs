@@ -617,6 +617,56 @@ fn study_file_errors_name_line_and_entry() {
     }
 }
 
+/// Outputs built in code are checked as the study file's are: speeds finite and increasing,
+/// at least one mode, count and probe, a damping bound in (0, 1], a positive order.
+#[test]
+fn outputs_built_in_code_are_validated() {
+    let bad = [
+        Output::Modal {
+            speeds: vec![100.0, 100.0],
+            modes: 2,
+            max_damping_ratio: 0.5,
+        },
+        Output::Modal {
+            speeds: vec![],
+            modes: 2,
+            max_damping_ratio: 0.5,
+        },
+        Output::Modal {
+            speeds: vec![f64::NAN],
+            modes: 2,
+            max_damping_ratio: 0.5,
+        },
+        modal_at_rest(0),
+        Output::Modal {
+            speeds: vec![0.0],
+            modes: 1,
+            max_damping_ratio: 1.5,
+        },
+        Output::CriticalSpeeds {
+            speeds: vec![0.0, 10.0],
+            modes: 2,
+            order: -1.0,
+            count: 1,
+            forward_only: true,
+            max_damping_ratio: 0.5,
+        },
+        Output::Unbalance {
+            speeds: vec![10.0],
+            probes: vec![],
+        },
+    ];
+    for output in bad {
+        let shown = format!("{output:?}");
+        let result = ModelOutputs::new(|_: &[f64]| bounce_rotor(1e6), vec![output]);
+        assert!(
+            matches!(result, Err(rotordyn::Error::InvalidParameter { .. })),
+            "{shown}"
+        );
+    }
+    assert!(ModelOutputs::new(|_: &[f64]| bounce_rotor(1e6), vec![modal_at_rest(1)]).is_ok());
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 

@@ -127,6 +127,96 @@ impl Output {
         }
     }
 
+    /// Checks the output's own settings: at least one speed, mode, count and probe; speeds
+    /// finite and increasing where a sweep needs them so (modal, critical speeds, unbalance);
+    /// damping bounds in (0, 1]; a positive order; finite frequencies.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming the setting.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |field: &str, value: f64, reason: &'static str| {
+            Err(Error::InvalidParameter {
+                field: format!("study output: {field}"),
+                value,
+                reason,
+            })
+        };
+        let at_least_one = |field: &str, n: usize| {
+            if n == 0 {
+                bad(field, 0.0, "must be at least 1")
+            } else {
+                Ok(())
+            }
+        };
+        let increasing = |speeds: &[f64]| {
+            at_least_one("speeds", speeds.len())?;
+            for (i, w) in speeds.iter().enumerate() {
+                crate::error::finite(format!("study output: speeds[{i}]"), *w)?;
+                if i > 0 && *w <= speeds[i - 1] {
+                    return bad(
+                        &format!("speeds[{i}]"),
+                        *w,
+                        "must be greater than the one before",
+                    );
+                }
+            }
+            Ok(())
+        };
+        let zeta = |z: f64| {
+            if z > 0.0 && z <= 1.0 {
+                Ok(())
+            } else {
+                bad("max_damping_ratio", z, "must be in (0, 1]")
+            }
+        };
+        match self {
+            Output::Modal {
+                speeds,
+                modes,
+                max_damping_ratio,
+            } => {
+                increasing(speeds)?;
+                at_least_one("modes", *modes)?;
+                zeta(*max_damping_ratio)
+            }
+            Output::CriticalSpeeds {
+                speeds,
+                modes,
+                order,
+                count,
+                max_damping_ratio,
+                ..
+            } => {
+                increasing(speeds)?;
+                at_least_one("modes", *modes)?;
+                at_least_one("count", *count)?;
+                crate::error::positive("study output: order", *order)?;
+                zeta(*max_damping_ratio)
+            }
+            Output::Unbalance { speeds, probes } => {
+                increasing(speeds)?;
+                at_least_one("probes", probes.len())?;
+                for (j, p) in probes.iter().enumerate() {
+                    crate::error::finite(format!("study output: probes[{j}].angle"), p.angle)?;
+                }
+                Ok(())
+            }
+            Output::Sensitivity {
+                speeds,
+                frequencies,
+            } => {
+                at_least_one("speeds", speeds.len())?;
+                at_least_one("frequencies", frequencies.len())?;
+                for (field, v) in [("speeds", speeds), ("frequencies", frequencies)] {
+                    for (i, x) in v.iter().enumerate() {
+                        crate::error::finite(format!("study output: {field}[{i}]"), *x)?;
+                    }
+                }
+                Ok(())
+            }
+        }
+    }
+
     /// Checks the output against a model (the study's base model, before any case runs):
     /// probes on nodes of the rotor, an unbalance for an unbalance output.
     ///
@@ -268,8 +358,12 @@ impl<M: StudyModel> ModelOutputs<M> {
     /// The outputs of `model`'s cases.
     ///
     /// # Errors
-    /// [`Error::InvalidTable`] without outputs, or with two of the same column.
+    /// [`Error::InvalidTable`] without outputs, or with two of the same column;
+    /// [`Output::validate`]'s errors.
     pub fn new(model: M, outputs: Vec<Output>) -> Result<Self> {
+        for output in &outputs {
+            output.validate()?;
+        }
         let this = Self { model, outputs };
         unique_columns(&this.output_names())?;
         Ok(this)

@@ -551,25 +551,13 @@ enum OutputEntry {
 
 impl OutputEntry {
     fn output(&self) -> Result<Output> {
-        let at_least_one = |key: &str, n: usize| {
-            if n == 0 {
-                Err(invalid(key, "must be at least 1"))
-            } else {
-                Ok(n)
-            }
-        };
-        let zeta = |zeta: Option<f64>| {
-            let zeta = zeta.unwrap_or(DEFAULT_MAX_DAMPING_RATIO);
-            if zeta > 0.0 && zeta <= 1.0 {
-                Ok(zeta)
-            } else {
-                Err(Error::InvalidParameter {
-                    field: "max_damping_ratio".into(),
-                    value: zeta,
-                    reason: "must be in (0, 1]",
-                })
-            }
-        };
+        let output = self.settings()?;
+        output.validate()?;
+        Ok(output)
+    }
+
+    fn settings(&self) -> Result<Output> {
+        let zeta = |zeta: Option<f64>| zeta.unwrap_or(DEFAULT_MAX_DAMPING_RATIO);
         Ok(match self {
             OutputEntry::Modal {
                 speeds,
@@ -577,8 +565,8 @@ impl OutputEntry {
                 max_damping_ratio,
             } => Output::Modal {
                 speeds: speeds.values("speeds")?,
-                modes: at_least_one("modes", *modes)?,
-                max_damping_ratio: zeta(*max_damping_ratio)?,
+                modes: *modes,
+                max_damping_ratio: zeta(*max_damping_ratio),
             },
             OutputEntry::CriticalSpeeds {
                 speeds,
@@ -588,32 +576,20 @@ impl OutputEntry {
                 forward_only,
                 max_damping_ratio,
             } => Output::CriticalSpeeds {
-                max_damping_ratio: zeta(*max_damping_ratio)?,
                 speeds: speeds.values("speeds")?,
-                modes: at_least_one("modes", *modes)?,
-                count: at_least_one("count", *count)?,
-                order: crate::error::positive("order", order.unwrap_or(1.0))?,
+                modes: *modes,
+                count: *count,
+                order: order.unwrap_or(1.0),
                 forward_only: forward_only.unwrap_or(true),
+                max_damping_ratio: zeta(*max_damping_ratio),
             },
-            OutputEntry::Unbalance { speeds, probes } => {
-                if probes.is_empty() {
-                    return Err(invalid("probes", "needs at least one probe"));
-                }
-                Output::Unbalance {
-                    speeds: speeds.values("speeds")?,
-                    probes: probes
-                        .iter()
-                        .enumerate()
-                        .map(|(i, p)| {
-                            let angle = crate::error::finite(
-                                format!("probes[{i}].angle_deg"),
-                                p.angle_deg,
-                            )?;
-                            Ok(Probe::new(p.node, angle.to_radians()))
-                        })
-                        .collect::<Result<_>>()?,
-                }
-            }
+            OutputEntry::Unbalance { speeds, probes } => Output::Unbalance {
+                speeds: speeds.values("speeds")?,
+                probes: probes
+                    .iter()
+                    .map(|p| Probe::new(p.node, p.angle_deg.to_radians()))
+                    .collect(),
+            },
             OutputEntry::Sensitivity {
                 speeds,
                 frequencies,
