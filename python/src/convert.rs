@@ -214,8 +214,8 @@ fn toml_value(value: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
             .collect::<PyResult<Vec<_>>>()
             .map(toml::Value::Array),
         Err(_) => Err(argument(format!(
-            "{path}: cannot write a {} in a model (expected a bool, int, float, str, dict or \
-             list)",
+            "{path}: cannot write a value of type {} in a model (expected a bool, int, float, \
+             str, dict or list)",
             type_name(value)
         ))),
     }

@@ -54,6 +54,11 @@ pub(crate) fn run<'py>(
         probes,
         operating,
     } = request;
+    if operating.is_some() && probes.is_empty() {
+        return Err(argument(
+            "operating: the separation margins are those of the probes' peaks: give probes too",
+        ));
+    }
     let computed = compute(py, || {
         let nodes = match nodes {
             Some(nodes) => nodes
