@@ -4,12 +4,12 @@
 //! the GIL and times the Rust call.
 
 use crate::error::{Failure, argument};
-use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray1, PyArray2};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::IntoPyObjectExt;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString};
-use rotordyn::{Complex64, EigenSolver, SupportPolicy};
+use rotordyn::{EigenSolver, SupportPolicy};
+use std::borrow::Borrow;
 use std::time::Instant;
 
 /// The finite or not floats of any iterable of numbers (a list, a tuple, a numpy array).
@@ -17,27 +17,30 @@ pub(crate) fn floats(values: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     values.try_iter()?.map(|v| v?.extract::<f64>()).collect()
 }
 
-/// A float64 array of `values`.
-pub(crate) fn array<'py>(py: Python<'py>, values: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
-    values.into_pyarray(py)
+/// A numpy array of `values` (float64, complex128, bool), copied into numpy's memory (for
+/// small arrays cheaper than handing over the Vec).
+pub(crate) fn array<'py, T: numpy::Element>(
+    py: Python<'py>,
+    values: &[T],
+) -> Bound<'py, PyArray1<T>> {
+    PyArray1::from_slice(py, values)
 }
 
-/// A complex128 array of `values`.
-pub(crate) fn complex_array<'py>(
+/// A numpy array of the values of an iterator.
+pub(crate) fn array_of<'py, T: numpy::Element>(
     py: Python<'py>,
-    values: Vec<Complex64>,
-) -> Bound<'py, PyArray1<Complex64>> {
-    values.into_pyarray(py)
+    values: impl IntoIterator<Item = T>,
+) -> Bound<'py, PyArray1<T>> {
+    array(py, &values.into_iter().collect::<Vec<_>>())
 }
 
 /// An int64 array of indices.
-pub(crate) fn index_array<'py>(py: Python<'py>, values: &[usize]) -> Bound<'py, PyArray1<i64>> {
+pub(crate) fn index_array<'py>(
+    py: Python<'py>,
+    values: impl IntoIterator<Item = impl Borrow<usize>>,
+) -> Bound<'py, PyArray1<i64>> {
     // Indices of a model are far below 2^63.
-    values
-        .iter()
-        .map(|&v| v as i64)
-        .collect::<Vec<_>>()
-        .into_pyarray(py)
+    array_of(py, values.into_iter().map(|v| *v.borrow() as i64))
 }
 
 /// A 2-D array of `rows` (each of `columns` elements) in row-major order.
@@ -48,9 +51,7 @@ pub(crate) fn matrix<'py, T: numpy::Element>(
 ) -> PyResult<Bound<'py, PyArray2<T>>> {
     let data: Vec<T> = rows.into_iter().flatten().collect();
     let n_rows = data.len().checked_div(columns).unwrap_or(0);
-    Array2::from_shape_vec((n_rows, columns), data)
-        .map(|a| a.into_pyarray(py))
-        .map_err(|e| argument(format!("internal array shape: {e}")))
+    array(py, &data).reshape([n_rows, columns])
 }
 
 /// NaN for `None`: the optional numbers of an array.

@@ -1,7 +1,7 @@
 //! `Model.modal()` and `Model.campbell()`: damped gyroscopic modes at one speed ([`Modal`]) and
 //! over a speed range ([`Campbell`]), as `rotordyn modal` and `rotordyn campbell`.
 
-use crate::convert::{self, array, complex_array, compute, dict, index_array, matrix, obj, or_nan};
+use crate::convert::{self, array, array_of, compute, dict, index_array, matrix, obj, or_nan};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rotordyn::{Campbell, Modal, Mode, Rotor};
@@ -38,10 +38,7 @@ pub(crate) fn modal<'py>(
                 "heavily_damped",
                 modes_dict(py, rotor, &solution.heavily_damped)?.into_any(),
             ),
-            (
-                "overdamped",
-                array(py, solution.overdamped.clone()).into_any(),
-            ),
+            ("overdamped", array(py, &solution.overdamped).into_any()),
             (
                 "stability",
                 dict(
@@ -64,13 +61,13 @@ pub(crate) fn modal<'py>(
 
 /// `modes` as a dict of arrays, one entry per mode.
 fn modes_dict<'py>(py: Python<'py>, rotor: &Rotor, modes: &[Mode]) -> PyResult<Bound<'py, PyDict>> {
-    let field = |f: fn(&Mode) -> f64| array(py, modes.iter().map(f).collect()).into_any();
+    let field = |f: fn(&Mode) -> f64| array_of(py, modes.iter().map(f)).into_any();
     dict(
         py,
         [
             (
                 "eigenvalue",
-                complex_array(py, modes.iter().map(|m| m.eigenvalue).collect()).into_any(),
+                array_of(py, modes.iter().map(|m| m.eigenvalue)).into_any(),
             ),
             ("damped_frequency", field(|m| m.damped_frequency)),
             ("natural_frequency", field(|m| m.natural_frequency)),
@@ -126,13 +123,13 @@ pub(crate) fn campbell<'py>(
     };
     let critical = &diagram.critical_speeds;
     let per_critical = |f: fn(&rotordyn::analysis::CriticalSpeed) -> f64| {
-        array(py, critical.iter().map(f).collect()).into_any()
+        array_of(py, critical.iter().map(f)).into_any()
     };
     dict(
         py,
         [
-            ("speeds", array(py, diagram.speeds.clone()).into_any()),
-            ("orders", array(py, orders.clone()).into_any()),
+            ("speeds", array(py, &diagram.speeds).into_any()),
+            ("orders", array(py, &orders).into_any()),
             ("policy", obj(py, policy_name)?),
             ("solver", obj(py, diagram.solver.name())?),
             (
@@ -172,8 +169,7 @@ pub(crate) fn campbell<'py>(
                     [
                         (
                             "branch",
-                            index_array(py, &critical.iter().map(|c| c.branch).collect::<Vec<_>>())
-                                .into_any(),
+                            index_array(py, critical.iter().map(|c| c.branch)).into_any(),
                         ),
                         ("order", per_critical(|c| c.order)),
                         ("speed", per_critical(|c| c.speed)),
@@ -188,11 +184,7 @@ pub(crate) fn campbell<'py>(
                         ("whirl_ratio", per_critical(|c| c.whirl_ratio)),
                         (
                             "refined",
-                            numpy::PyArray1::from_vec(
-                                py,
-                                critical.iter().map(|c| c.refined).collect(),
-                            )
-                            .into_any(),
+                            array_of(py, critical.iter().map(|c| c.refined)).into_any(),
                         ),
                         ("accuracy", per_critical(|c| c.accuracy)),
                     ],
@@ -200,13 +192,10 @@ pub(crate) fn campbell<'py>(
                 .into_any(),
             ),
             ("stability_threshold", obj(py, diagram.stability_threshold)?),
-            (
-                "stable",
-                numpy::PyArray1::from_vec(py, diagram.stable.clone()).into_any(),
-            ),
+            ("stable", array(py, &diagram.stable).into_any()),
             (
                 "max_real_part",
-                array(py, diagram.max_real_part.clone()).into_any(),
+                array(py, &diagram.max_real_part).into_any(),
             ),
             ("compute_time", obj(py, solved.seconds)?),
         ],

@@ -108,7 +108,7 @@ impl Model {
     /// Axial positions of the nodes from the left end [m] (float64, n_nodes).
     #[getter]
     fn node_positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        array(py, self.rotor.node_positions().to_vec())
+        array(py, self.rotor.node_positions())
     }
 
     /// Total mass of the rotor: shaft, disks, point masses [kg].
@@ -120,7 +120,7 @@ impl Model {
     /// Gravitational acceleration [gx, gy, gz] [m/s²] (float64, 3).
     #[getter]
     fn gravity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        array(py, self.rotor.gravity().to_vec())
+        array(py, &self.rotor.gravity())
     }
 
     /// The nodes of the disks, in the model's order (int64).

@@ -67,7 +67,7 @@ pub(crate) fn run_paper_case<'py>(
 
 /// The summary of a case as a dict.
 fn summary_dict<'py>(py: Python<'py>, s: &CaseSummary) -> PyResult<Bound<'py, PyDict>> {
-    let pair = |v: [f64; 2]| array(py, v.to_vec()).into_any();
+    let pair = |v: [f64; 2]| array(py, &v).into_any();
     let opt_pair = |v: Option<[f64; 2]>| match v {
         Some(v) => pair(v),
         None => py.None().into_bound(py),
@@ -137,11 +137,11 @@ fn history_dict<'py>(py: Python<'py>, h: Option<&TimeHistory>) -> PyResult<Bound
     let Some(h) = h else {
         return Ok(py.None().into_bound(py));
     };
-    let first = |v: &[Vec<f64>]| array(py, v.first().cloned().unwrap_or_default()).into_any();
+    let first = |v: &[Vec<f64>]| array(py, v.first().map_or(&[][..], Vec::as_slice)).into_any();
     dict(
         py,
         [
-            ("times", array(py, h.times.clone()).into_any()),
+            ("times", array(py, &h.times).into_any()),
             ("x", first(&h.x)),
             ("y", first(&h.y)),
         ],

@@ -1,6 +1,6 @@
 //! `Model.statics()`: the static deflection under gravity ([`Statics`]), as `rotordyn static`.
 
-use crate::convert::{array, compute, dict, index_array, matrix, obj};
+use crate::convert::{array, array_of, compute, dict, index_array, matrix, obj};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rotordyn::{Rotor, StaticSupportModel, Statics};
@@ -40,8 +40,8 @@ pub(crate) fn run<'py>(
             ),
             ("frozen_at", obj(py, frozen_at)?),
             ("total_mass", obj(py, rotor.total_mass())?),
-            ("gravity", array(py, rotor.gravity().to_vec()).into_any()),
-            ("z", array(py, rotor.node_positions().to_vec()).into_any()),
+            ("gravity", array_of(py, rotor.gravity()).into_any()),
+            ("z", array(py, rotor.node_positions()).into_any()),
             (
                 "displacements",
                 matrix(py, 5, solution.displacements.iter().copied())?.into_any(),
@@ -52,15 +52,11 @@ pub(crate) fn run<'py>(
             ),
             (
                 "support_nodes",
-                index_array(py, &supports.iter().map(|s| s.node).collect::<Vec<_>>()).into_any(),
+                index_array(py, supports.iter().map(|s| s.node)).into_any(),
             ),
             (
                 "sensor_nodes",
-                index_array(
-                    py,
-                    &supports.iter().map(|s| s.sensor_node).collect::<Vec<_>>(),
-                )
-                .into_any(),
+                index_array(py, supports.iter().map(|s| s.sensor_node)).into_any(),
             ),
             (
                 "constraint_reactions",
@@ -69,7 +65,7 @@ pub(crate) fn run<'py>(
                     [
                         ("node", index_array(py, &reaction_nodes).into_any()),
                         ("dof", obj(py, reaction_dofs)?),
-                        ("value", array(py, reaction_values).into_any()),
+                        ("value", array(py, &reaction_values).into_any()),
                     ],
                 )?
                 .into_any(),

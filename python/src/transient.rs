@@ -2,7 +2,7 @@
 //! model's loads and damping, with the orbit and Hann spectrum of every recorded node, as
 //! `rotordyn transient`.
 
-use crate::convert::{array, choice, compute, dict, index_array, matrix, obj, or_nan};
+use crate::convert::{array, array_of, choice, compute, dict, index_array, matrix, obj, or_nan};
 use crate::model::Model;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -148,7 +148,7 @@ pub(crate) fn run<'py>(
         matrix(py, columns, orbits.iter().map(f)).map(Bound::into_any)
     };
     let spectrum = |k: usize| {
-        let field = |f: fn(&Line) -> f64| array(py, lines.iter().map(|l| f(&l[k])).collect());
+        let field = |f: fn(&Line) -> f64| array_of(py, lines.iter().map(|l| f(&l[k])));
         dict(
             py,
             [
@@ -190,9 +190,9 @@ pub(crate) fn run<'py>(
                     std::f64::consts::TAU / (n_samples as f64 * history.sample_interval),
                 )?,
             ),
-            ("times", array(py, history.times.clone()).into_any()),
+            ("times", array(py, &history.times).into_any()),
             ("nodes", index_array(py, &history.nodes).into_any()),
-            ("z", array(py, z).into_any()),
+            ("z", array(py, &z).into_any()),
             (
                 "x",
                 matrix(py, n_samples, history.x.iter().cloned())?.into_any(),
@@ -214,7 +214,7 @@ pub(crate) fn run<'py>(
                         ("peak_to_peak", orbit(|o| o.peak_to_peak.to_vec(), 2)?),
                         (
                             "max_radius",
-                            array(py, orbits.iter().map(|o| o.max_radius).collect()).into_any(),
+                            array_of(py, orbits.iter().map(|o| o.max_radius)).into_any(),
                         ),
                     ],
                 )?

@@ -2,7 +2,7 @@
 //! range ([`HarmonicResponse`]) and, with probes, the test report ([`UnbalanceResponse`]), as
 //! `rotordyn unbalance`.
 
-use crate::convert::{array, complex_array, compute, dict, index_array, matrix, obj};
+use crate::convert::{array, array_of, compute, dict, index_array, matrix, obj};
 use crate::error::{Failure, argument};
 use crate::model::Model;
 use pyo3::prelude::*;
@@ -141,7 +141,7 @@ pub(crate) fn run<'py>(
     dict(
         py,
         [
-            ("speeds", array(py, speeds.clone()).into_any()),
+            ("speeds", array(py, &speeds).into_any()),
             (
                 "unbalances",
                 dict(
@@ -149,16 +149,15 @@ pub(crate) fn run<'py>(
                     [
                         (
                             "node",
-                            index_array(py, &unbalances.iter().map(|u| u.0).collect::<Vec<_>>())
-                                .into_any(),
+                            index_array(py, unbalances.iter().map(|u| u.0)).into_any(),
                         ),
                         (
                             "magnitude",
-                            array(py, unbalances.iter().map(|u| u.1).collect()).into_any(),
+                            array_of(py, unbalances.iter().map(|u| u.1)).into_any(),
                         ),
                         (
                             "phase",
-                            array(py, unbalances.iter().map(|u| u.2).collect()).into_any(),
+                            array_of(py, unbalances.iter().map(|u| u.2)).into_any(),
                         ),
                     ],
                 )?
@@ -166,7 +165,7 @@ pub(crate) fn run<'py>(
             ),
             ("damping", damping_dict(py, damping)?),
             ("nodes", index_array(py, &nodes).into_any()),
-            ("z", array(py, z).into_any()),
+            ("z", array(py, &z).into_any()),
             ("x", matrix(py, n, x)?.into_any()),
             ("y", matrix(py, n, y)?.into_any()),
             (
@@ -254,10 +253,10 @@ fn probe_dict<'py>(py: Python<'py>, p: &ProbeResponse) -> PyResult<Bound<'py, Py
         [
             ("node", obj(py, p.probe.node)?),
             ("angle", obj(py, p.probe.angle)?),
-            ("reading", complex_array(py, p.readings.clone()).into_any()),
-            ("amplitude", array(py, p.amplitude()).into_any()),
-            ("peak_to_peak", array(py, p.peak_to_peak()).into_any()),
-            ("phase_lag", array(py, p.phase_lag.clone()).into_any()),
+            ("reading", array(py, &p.readings).into_any()),
+            ("amplitude", array(py, &p.amplitude()).into_any()),
+            ("peak_to_peak", array(py, &p.peak_to_peak()).into_any()),
+            ("phase_lag", array(py, &p.phase_lag).into_any()),
             ("peaks", PyList::new(py, peaks)?.into_any()),
         ],
     )
