@@ -1,6 +1,7 @@
 """Per-call overhead of the Python bindings against the Rust computation (not a test).
 
-A case is the modal analysis of the paper rotor at 5 speeds (5 calls of ``Model.modal``).
+A case is the modal analysis of the paper rotor at 5 speeds: 5 calls of ``Model.modal``, and
+one call of ``Study.case`` of python/examples/monte_carlo.toml (the same 5 speeds).
 Each call reports the wall-clock time of the Rust computation, measured in Rust with
 ``std::time::Instant`` around the library call (``compute_time``); the overhead of a call is
 its Python wall time (``time.perf_counter`` around the call: argument parsing, the GIL
@@ -53,8 +54,17 @@ def main():
 
     print(f"rotordyn {rotordyn.__version__}: modal analysis of the paper rotor "
           f"({args.modes} modes) at {len(SPEEDS)} speeds, {args.repetitions} repetitions, medians")
-    report("per call", calls)
-    report("per case (5 calls)", cases)
+    report("Model.modal, per call", calls)
+    report("Model.modal, per case (5 calls)", cases)
+
+    study = rotordyn.Study.from_file(ROOT / "python" / "examples" / "monte_carlo.toml")
+    study.case(0)
+    studied = []
+    for i in range(args.repetitions):
+        started = time.perf_counter()
+        result = study.case(i)
+        studied.append((time.perf_counter() - started, result["compute_time"]))
+    report("Study.case (5 speeds), per case", studied)
 
 
 if __name__ == "__main__":

@@ -1,124 +1,80 @@
-"""A Monte Carlo study of the paper rotor's magnetic bearings on a Dask cluster.
+"""A 10 000-case Monte Carlo study of the paper rotor's magnetic bearings on a Dask cluster.
 
-Each case draws the proportional gain kp of both AMB controllers and their air gaps from normal
-distributions (kp ~ N(0.6, 5 %), δ0 ~ N(0.3 mm, 2 %), independently per bearing) and runs the
-damped modal analysis of the exact closed loop at 5 speeds; a row of the table holds the case's
-parameters and, per speed, the lowest mode's damped frequency and damping ratio and the largest
-real part of all eigenvalues. Case i depends only on the seed and i (numpy's generator seeded
-with (seed, i)), so any partition of the cases into tasks gives the same rows.
+The study is python/examples/monte_carlo.toml, a study file of the crate (docs/studies.md):
+the proportional gain kp of each AMB, their derivative gain kd and their air gap scattered
+around the nominal values, and per case the damped modes of the exact closed loop at 5 speeds
+(frequencies and log decrements). Case i depends only on the file's seed and i, so any
+partition of the cases into tasks gives the rows of the whole study.
 
-The cases are mapped in batches over a `dask.distributed` cluster: a LocalCluster on this
-machine by default, or the scheduler at --scheduler (docs/cluster.md: SLURM, Kubernetes). The
-rows are gathered into a pandas DataFrame in case order and written as CSV.
+The cases are mapped in batches over a `dask.distributed` cluster with the bindings' per-task
+function ``rotordyn.study_cases(spec, start, stop)``: a LocalCluster on this machine by
+default, or the scheduler at --scheduler (docs/cluster.md: SLURM, Kubernetes; the workers need
+rotordyn installed and the study file and its model at the same path). The rows are gathered
+into a pandas DataFrame in case order and written as CSV (the columns of `rotordyn study`).
 
-    python python/examples/dask_monte_carlo.py [--cases 10000] [--batch 50] [--workers 2]
-        [--scheduler tcp://HOST:8786] [--seed 2026] [--out target/monte_carlo.csv]
+    python python/examples/dask_monte_carlo.py [--cases 10000] [--batch 100] [--workers 2]
+        [--scheduler tcp://HOST:8786] [--spec FILE] [--out target/monte_carlo.csv]
 """
 
 import argparse
-import functools
 import pathlib
 import time
 
-import numpy as np
 import pandas as pd
 
 import rotordyn
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-MODEL = ROOT / "examples" / "models" / "paper_rotor.toml"
-#: Spin speeds of every case [rad/s].
-SPEEDS = (0.0, 400.0, 838.0, 1200.0, 1600.0)
-#: Means and relative standard deviations of the varied parameters.
-KP, KP_SPREAD = 0.6, 0.05
-AIR_GAP, AIR_GAP_SPREAD = 3e-4, 0.02
+HERE = pathlib.Path(__file__).resolve().parent
+SPEC = HERE / "monte_carlo.toml"
 
 
-@functools.lru_cache(maxsize=4)
-def _base(model_text):
-    """The base model as a dict (parsed once per worker process)."""
-    return rotordyn.Model.from_toml(model_text).to_dict()
+def batches(n_cases, batch):
+    """The (start, stop) ranges of `batch` cases that cover cases 0..n_cases."""
+    return [(start, min(start + batch, n_cases)) for start in range(0, n_cases, batch)]
 
 
-def sample(seed, i):
-    """The parameters of case i: kp and the air gap of each of the two bearings."""
-    rng = np.random.default_rng([seed, i])
-    kp = KP * (1.0 + KP_SPREAD * rng.standard_normal(2))
-    gap = AIR_GAP * (1.0 + AIR_GAP_SPREAD * rng.standard_normal(2))
-    return {"kp_0": kp[0], "kp_1": kp[1], "air_gap_0": gap[0], "air_gap_1": gap[1]}
+def run_on(client, spec, n_cases, batch=100):
+    """Cases 0..n_cases of the study file `spec` mapped over the Dask cluster of `client`,
+    `batch` cases per task, as one DataFrame in case order."""
+    ranges = batches(n_cases, batch)
+    futures = client.map(rotordyn.study_cases, [str(spec)] * len(ranges),
+                         [a for a, _ in ranges], [b for _, b in ranges], pure=False)
+    parts = client.gather(futures)
+    return pd.concat([pd.DataFrame(p) for p in parts], ignore_index=True)
 
 
-def run_case(model_text, seed, i):
-    """Case i as a row (a dict); a case the crate rejects keeps its error, NaN outputs."""
-    params = sample(seed, i)
-    row = {"case": i, **params, "error": ""}
-    d = _base(model_text)
-    bearings = [dict(b, controller=dict(b["controller"]), actuator=dict(b["actuator"]))
-                for b in d["magnetic_bearing"]]
-    for k, b in enumerate(bearings):
-        b["controller"]["kp"] = params[f"kp_{k}"]
-        b["actuator"]["air_gap"] = params[f"air_gap_{k}"]
-    try:
-        model = rotordyn.Model.from_dict({**d, "magnetic_bearing": bearings})
-        for w in SPEEDS:
-            modal = model.modal(w, modes=4)
-            row[f"frequency_{w:g}"] = modal["modes"]["damped_frequency"][0]
-            row[f"damping_ratio_{w:g}"] = modal["modes"]["damping_ratio"][0]
-            row[f"max_real_part_{w:g}"] = modal["stability"]["max_real_part"]
-    except rotordyn.RotordynError as e:
-        row["error"] = str(e)
-    return row
-
-
-def run_batch(model_text, seed, start, stop):
-    """Cases start..stop (stop excluded) as rows: one Dask task."""
-    return [run_case(model_text, seed, i) for i in range(start, stop)]
-
-
-def table(rows):
-    """The rows as a DataFrame in case order, the outputs NaN where a case failed."""
-    return pd.DataFrame(rows).sort_values("case", ignore_index=True)
-
-
-def run_local(text, n_cases, seed=2026, batch=50):
-    """The study of the model `text` in this process, without Dask (the test's reference)."""
-    return table(r for start in range(0, n_cases, batch)
-                 for r in run_batch(text, seed, start, min(start + batch, n_cases)))
-
-
-def run_on(client, text, n_cases, seed=2026, batch=50):
-    """The study of the model `text` mapped over the Dask cluster of `client`, `batch` cases
-    per task."""
-    starts = list(range(0, n_cases, batch))
-    stops = [min(s + batch, n_cases) for s in starts]
-    futures = client.map(run_batch, [text] * len(starts), [seed] * len(starts), starts, stops,
-                         pure=False)
-    return table(row for rows in client.gather(futures) for row in rows)
+def run_local(spec, n_cases):
+    """The same cases in this process, on every core, without Dask (the test's reference)."""
+    return pd.DataFrame(rotordyn.Study.from_file(spec).run(0, n_cases))
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cases", type=int, default=10_000, help="number of cases (10000)")
-    parser.add_argument("--batch", type=int, default=50, help="cases per Dask task (50)")
-    parser.add_argument("--seed", type=int, default=2026, help="random seed (2026)")
+    parser.add_argument("--spec", type=pathlib.Path, default=SPEC,
+                        help="study file (python/examples/monte_carlo.toml)")
+    parser.add_argument("--cases", type=int, default=10_000,
+                        help="run cases 0..CASES of the study (10000, all of the default's)")
+    parser.add_argument("--batch", type=int, default=100, help="cases per Dask task (100)")
     parser.add_argument("--workers", type=int, default=2,
                         help="worker processes of the LocalCluster (2)")
     parser.add_argument("--scheduler", help="address of a running Dask scheduler instead of a "
                         "LocalCluster, e.g. tcp://10.0.0.1:8786")
-    parser.add_argument("--out", type=pathlib.Path, default=ROOT / "target" / "monte_carlo.csv",
+    parser.add_argument("--out", type=pathlib.Path,
+                        default=HERE.parents[1] / "target" / "monte_carlo.csv",
                         help="CSV file of the table (target/monte_carlo.csv)")
     args = parser.parse_args()
 
     from dask.distributed import Client, LocalCluster
 
+    study = rotordyn.Study.from_file(args.spec)  # checks the file before any task is sent
+    n_cases = min(args.cases, study.n_cases)
     if args.scheduler:
         client = Client(args.scheduler)
     else:
-        client = Client(LocalCluster(n_workers=args.workers, threads_per_worker=1,
-                                     processes=True))
-    print("dashboard:", client.dashboard_link)
+        client = Client(LocalCluster(n_workers=args.workers, threads_per_worker=1))
+    print(f"{study}: cases 0..{n_cases} on {client}")
     started = time.perf_counter()
-    df = run_on(client, MODEL.read_text(), args.cases, seed=args.seed, batch=args.batch)
+    df = run_on(client, args.spec.resolve(), n_cases, batch=args.batch)
     elapsed = time.perf_counter() - started
     client.close()
     args.out.parent.mkdir(parents=True, exist_ok=True)
@@ -126,9 +82,10 @@ def main():
     failed = (df["error"] != "").sum()
     print(f"{len(df)} cases ({failed} failed) in {elapsed:.1f} s "
           f"({len(df) / elapsed:.1f} cases/s), written to {args.out}")
-    stable = df["max_real_part_838"] < 0
-    print(f"stable at 838 rad/s: {stable.mean():.1%} of the cases; lowest mode at 838 rad/s "
-          f"{df['frequency_838'].mean():.2f} ± {df['frequency_838'].std():.2f} rad/s")
+    for column in ["damped_frequency_1@838", "log_dec_1@838"]:
+        values = df[column]
+        print(f"  {column}: mean {values.mean():.4g}, std {values.std():.3g}, "
+              f"5-95 % {values.quantile(0.05):.4g} .. {values.quantile(0.95):.4g}")
 
 
 if __name__ == "__main__":

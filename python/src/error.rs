@@ -7,13 +7,14 @@
 //! are the analysis' verdict on that input. Its `str()` is the crate's message verbatim; its
 //! attributes say more:
 //!
-//! - `kind`: the crate's error variant in snake case (`"model_file"`, `"invalid_parameter"`,
+//! - `kind`: the crate's error variant in snake case (`"model_file"`, `"study_file"`,
+//!   `"invalid_parameter"`,
 //!   `"node_out_of_range"`, `"singular"`, `"diverged"`, `"io"`, …), or `"argument"` for an
 //!   argument the bindings reject themselves (an unknown `policy` name);
-//! - `line`, `column`: for `"model_file"` (and `"data_file"`, line only) the 1-based place of
-//!   the offending text, else `None`;
-//! - `detail`: for `"model_file"` the message after the place (starting with the key path,
-//!   `shaft[0].length: …`), else the whole message.
+//! - `line`, `column`: for `"model_file"` and `"study_file"` (and `"data_file"`, line only) the
+//!   1-based place of the offending text, else `None`;
+//! - `detail`: for `"model_file"` and `"study_file"` the message after the place (starting with
+//!   the key path, `shaft[0].length: …`), else the whole message.
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -45,6 +46,12 @@ impl From<Failure> for PyErr {
                 line,
                 column,
                 message,
+            } => (Some(*line), Some(*column), message.clone()),
+            E::StudyFile {
+                line,
+                column,
+                message,
+                ..
             } => (Some(*line), Some(*column), message.clone()),
             E::DataFile { line, .. } => (Some(*line), None, e.to_string()),
             _ => (None, None, e.to_string()),
@@ -102,6 +109,7 @@ fn kind(e: &rotordyn::Error) -> &'static str {
         E::Numerical { .. } => "numerical",
         E::TooLarge { .. } => "too_large",
         E::ModelFile { .. } => "model_file",
+        E::StudyFile { .. } => "study_file",
         E::Diverged { .. } => "diverged",
         E::DataFile { .. } => "data_file",
         E::Io { .. } => "io",

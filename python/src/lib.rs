@@ -20,6 +20,7 @@ mod modal;
 mod model;
 mod paper;
 mod statics;
+mod study;
 mod transient;
 mod unbalance;
 
@@ -31,6 +32,8 @@ fn _rotordyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("RotordynError", m.py().get_type::<error::RotordynError>())?;
     m.add_class::<model::Model>()?;
+    m.add_class::<study::Study>()?;
+    m.add_function(wrap_pyfunction!(study::study_cases, m)?)?;
     m.add_function(wrap_pyfunction!(paper::run_paper_case, m)?)?;
     Ok(())
 }

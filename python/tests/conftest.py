@@ -38,7 +38,8 @@ def _cargo_build(args, binary):
 
 @pytest.fixture(scope="session")
 def cli():
-    """Runs the CLI `rotordyn ARGS…` and returns its JSON output as a dict."""
+    """Runs the CLI `rotordyn ARGS…` and returns its JSON output as a dict (`cli.binary`: its
+    path)."""
     binary = pathlib.Path(os.environ.get("ROTORDYN_CLI", TARGET / "debug" / "rotordyn"))
     _cargo_build(["--all-features", "--bin", "rotordyn"], binary)
 
@@ -47,6 +48,7 @@ def cli():
         assert out.returncode == 0, out.stderr
         return json.loads(out.stdout)
 
+    run.binary = binary
     return run
 
 
