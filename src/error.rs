@@ -322,6 +322,17 @@ pub(crate) fn finite(field: impl Into<String>, value: f64) -> Result<f64> {
     }
 }
 
+/// Reads the UTF-8 text file at `path` (a model, study or matrix file).
+///
+/// # Errors
+/// [`Error::Io`] naming the path if the file cannot be read or is not UTF-8.
+pub fn read_text(path: &std::path::Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|e| Error::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -22,7 +22,7 @@ import time
 import rotordyn
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SPEEDS = [0.0, 400.0, 838.0, 1200.0, 1600.0]
+SPEEDS = [100.0, 400.0, 838.0, 1200.0, 1600.0]
 
 
 def main():

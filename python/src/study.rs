@@ -4,6 +4,7 @@
 
 use crate::convert::{array_of, compute, dict, index_array, obj};
 use crate::error::{Failure, argument};
+use pyo3::exceptions::PyIndexError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use rotordyn::study::{CaseRecord, StudySpec, StudyTable};
@@ -13,10 +14,9 @@ use std::path::{Path, PathBuf};
 ///
 /// Make one with `Study.from_file(path)` or `Study.from_toml(text, base_dir)`. Case i depends
 /// only on the study and i (its seed for a Monte Carlo): `run(start, stop)` over any split of
-/// the cases gives the rows of the whole study. A Study is used from the thread that made it
-/// (the crate's study is not `Send`); it pickles as its text, and `study_cases` evaluates a
-/// range of cases of a study file in one call, for process pools and Dask.
-#[pyclass(module = "rotordyn", unsendable)]
+/// the cases gives the rows of the whole study. A Study pickles as its text, and `study_cases`
+/// evaluates a range of cases of a study file in one call, for process pools and Dask.
+#[pyclass(module = "rotordyn")]
 pub struct Study {
     spec: StudySpec,
     /// The study file's text and the folder its `model` paths are relative to (pickling).
@@ -26,7 +26,7 @@ pub struct Study {
 
 impl Study {
     /// The study of `text`, its model paths relative to `base_dir`; `path` names the file in
-    /// errors. Read with the GIL held: the crate's study is not `Send` (reading is quick).
+    /// errors.
     fn read(text: String, base_dir: PathBuf, path: Option<&Path>) -> PyResult<Self> {
         let spec = match path {
             Some(path) => StudySpec::from_path(path),
@@ -68,12 +68,7 @@ impl Study {
     /// model it names, "io" for a file that cannot be read).
     #[staticmethod]
     fn from_file(path: PathBuf) -> PyResult<Self> {
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            Failure::from(rotordyn::Error::Io {
-                path: path.display().to_string(),
-                message: e.to_string(),
-            })
-        })?;
+        let text = rotordyn::error::read_text(&path).map_err(Failure::from)?;
         let base_dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Study::read(text, base_dir, Some(&path))
     }
@@ -118,8 +113,16 @@ impl Study {
     /// Evaluates case `index`: a dict with `case`, `values` ({parameter: value}), `outputs`
     /// ({output: value}, None where the case has none), `error` (None, or the crate's
     /// message of a case that failed) and `compute_time` [s].
+    ///
+    /// Raises IndexError for an index beyond the cases.
     fn case<'py>(&self, py: Python<'py>, index: usize) -> PyResult<Bound<'py, PyDict>> {
         let study = &self.spec.study;
+        if index >= study.n_cases() {
+            return Err(PyIndexError::new_err(format!(
+                "study case {index} out of range (cases are 0..{})",
+                study.n_cases()
+            )));
+        }
         let computed = compute(py, || Ok(study.case(index)))?;
         let record: &CaseRecord = &computed.value;
         let values = PyDict::new(py);

@@ -62,7 +62,7 @@ def test_study_properties_and_pickle():
     study = rotordyn.Study.from_file(path)
     assert study.n_cases == 10_000 and study.name == "paper rotor AMB Monte Carlo"
     assert study.parameter_names == ["kp_factor_a", "kp_factor_b", "kd_factor", "air_gap_factor"]
-    assert study.output_names[:2] == ["damped_frequency_1@0", "log_dec_1@0"]
+    assert study.output_names[:2] == ["damped_frequency_1@100", "log_dec_1@100"]
     again = pickle.loads(pickle.dumps(study))
     a, b = again.case(3), study.case(3)
     assert a.pop("compute_time") > 0.0 and b.pop("compute_time") > 0.0
@@ -83,10 +83,24 @@ def test_bad_ranges_and_missing_files(tmp_path):
     study = rotordyn.Study.from_file(path)
     with pytest.raises(rotordyn.RotordynError, match="study case range"):
         study.run(0, 10_001)
-    assert study.case(10_000)["error"] is not None  # beyond the cases: recorded, as the crate
+    with pytest.raises(IndexError, match="out of range"):
+        study.case(study.n_cases)
     with pytest.raises(rotordyn.RotordynError) as e:
         rotordyn.Study.from_file(tmp_path / "missing.toml")
     assert e.value.kind == "io"
     with pytest.raises(rotordyn.RotordynError) as e:
         rotordyn.Study.from_toml(path.read_text(), tmp_path)  # its model is not there
     assert e.value.kind in {"io", "study_file"}
+
+
+def test_threads_share_a_study():
+    from concurrent.futures import ThreadPoolExecutor
+
+    path, _ = SPECS["monte_carlo"]
+    study = rotordyn.Study.from_file(path)
+    reference = study.run(0, 4, threads=1)
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        results = list(pool.map(lambda _: study.run(0, 4, threads=1), range(2)))
+    for result in results:
+        for column, values in reference.items():
+            assert list(result[column]) == list(values), column

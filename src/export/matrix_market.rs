@@ -210,10 +210,7 @@ pub fn write_matrix_market(
 /// path in the error.
 pub fn read_matrix_market(path: impl AsRef<Path>) -> Result<SparseColMat<usize, f64>> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
+    let text = crate::error::read_text(path)?;
     parse(&text, &path.display().to_string())
 }
 

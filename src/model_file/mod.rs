@@ -259,10 +259,7 @@ impl ModelFile {
     /// [`ModelFile::from_toml_str`].
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text = crate::error::read_text(path)?;
         Self::from_toml_str(&text)
     }
 

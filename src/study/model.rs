@@ -35,9 +35,10 @@ impl CaseModel {
 
 /// Makes the model of a case from its parameter values (in the study's parameter order).
 ///
-/// Implemented by [`ModelTemplate`] and by every `Fn(&[f64]) -> Result<CaseModel> + Sync`,
-/// e.g. a closure around a [`RotorBuilder`](crate::RotorBuilder).
-pub trait StudyModel: Sync {
+/// Implemented by [`ModelTemplate`] and by every
+/// `Fn(&[f64]) -> Result<CaseModel> + Send + Sync`, e.g. a closure around a
+/// [`RotorBuilder`](crate::RotorBuilder).
+pub trait StudyModel: Send + Sync {
     /// The model of the case with these parameter values.
     ///
     /// # Errors
@@ -47,7 +48,7 @@ pub trait StudyModel: Sync {
 
 impl<F> StudyModel for F
 where
-    F: Fn(&[f64]) -> Result<CaseModel> + Sync,
+    F: Fn(&[f64]) -> Result<CaseModel> + Send + Sync,
 {
     fn model(&self, values: &[f64]) -> Result<CaseModel> {
         self(values)
@@ -227,10 +228,7 @@ impl ModelTemplate {
     /// [`ModelFile::from_path`]'s.
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text = crate::error::read_text(path)?;
         Self::from_toml_str(&text)
     }
 

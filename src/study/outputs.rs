@@ -12,7 +12,7 @@ pub type Row = Vec<Option<f64>>;
 
 /// Evaluates the cases of a study: the names of its output columns, and their values for
 /// one case's parameter values.
-pub trait Evaluate: Sync {
+pub trait Evaluate: Send + Sync {
     /// The output columns, in order.
     fn output_names(&self) -> Vec<String>;
 

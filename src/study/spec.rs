@@ -55,10 +55,7 @@ impl StudySpec {
     /// [`Error::Io`] if the file cannot be read; else as [`StudySpec::from_toml_str`].
     pub fn from_path(path: impl AsRef<Path>) -> Result<Self> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
+        let text = crate::error::read_text(path)?;
         let dir = path.parent().unwrap_or(Path::new("."));
         Self::from_toml_str(&text, dir).map_err(|e| match e {
             Error::StudyFile {
